@@ -1,0 +1,36 @@
+# auv_gnc — the two commands that matter: `make demo` and `make test`.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+.PHONY: venv demo test test-quick lint bench clean
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt setup.py
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
+
+demo: venv
+	$(VENV)/bin/auv-sim run turning_circle --sea waves
+
+test: venv
+	$(PY) -m ruff check .
+	$(PY) -m pytest -q
+
+test-quick: venv
+	$(PY) -m pytest -q -m "not slow"
+
+lint: venv
+	$(PY) -m ruff check .
+
+bench: venv
+	$(PY) bench/bench_headless.py
+	$(PY) bench/bench_graph.py
+
+clean:
+	rm -rf $(VENV) runs .pytest_cache

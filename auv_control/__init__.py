@@ -1,0 +1,1 @@
+"""Control cores (no ROS): command sources, controllers and the saturation-rate limiter."""

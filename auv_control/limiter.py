@@ -1,0 +1,82 @@
+"""Fin/thruster saturation-rate limiter: the last software barrier before the actuators.
+
+For each joint, a command c_k at time t_k is limited to the amplitude |y| ≤ y_max and to
+the rate |y_k - y_{k-1}| ≤ ẏ_max (t_k - t_{k-1}) relative to the previous *output*
+(a discrete rate limiter, e.g. Fossen 2021 §9.5 "actuator saturation"). It counts, per
+joint, the time the output spent amplitude- or rate-limited. The plant enforces the
+vehicle's hard limits again, so nothing exceeds them even if this stage is bypassed.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from auv_dynamics.vehicle import Limits
+
+
+@dataclass
+class SaturationStats:
+    """Seconds one joint spent limited, and the seconds observed."""
+
+    amplitude_time: float = 0.0
+    rate_time: float = 0.0
+    total_time: float = 0.0
+
+    @property
+    def amplitude_fraction(self) -> float:
+        return self.amplitude_time / self.total_time if self.total_time > 0 else 0.0
+
+    @property
+    def rate_fraction(self) -> float:
+        return self.rate_time / self.total_time if self.total_time > 0 else 0.0
+
+
+@dataclass
+class SaturationRateLimiter:
+    """Limits a vector of joint commands; ``initial`` is the output before the first call."""
+
+    limits: Sequence[Limits]
+    initial: Sequence[float]
+    stats: list[SaturationStats] = field(init=False)
+    rejected: int = field(default=0, init=False)
+    _last: list[float] = field(init=False)
+    _last_t: float | None = field(default=None, init=False)
+
+    def __post_init__(self) -> None:
+        self.stats = [SaturationStats() for _ in self.limits]
+        self._last = [max(-lim.amplitude, min(lim.amplitude, x))
+                      for x, lim in zip(self.initial, self.limits, strict=True)]
+
+    @property
+    def output(self) -> tuple[float, ...]:
+        """The last limited command."""
+        return tuple(self._last)
+
+    def __call__(self, t: float, command: Sequence[float]) -> tuple[float, ...]:
+        """Limit ``command`` issued at time t (s).
+
+        A non-finite or malformed command is rejected and counted; the held output is then
+        the output at t, so the rate bound holds between any two consecutive outputs.
+        """
+        dt = 0.0 if self._last_t is None else max(0.0, t - self._last_t)
+        self._last_t = t
+        if len(command) != len(self.limits) or not all(map(math.isfinite, command)):
+            self.rejected += 1
+            return self.output
+        for i, (c, lim, st) in enumerate(zip(command, self.limits, self.stats, strict=True)):
+            y = max(-lim.amplitude, min(lim.amplitude, c))
+            amp_sat = y != c
+            prev = self._last[i]
+            step = lim.rate * dt
+            rate_sat = abs(y - prev) > step
+            if rate_sat:
+                y = prev + math.copysign(step, y - prev)
+            self._last[i] = y
+            st.total_time += dt
+            if amp_sat:
+                st.amplitude_time += dt
+            if rate_sat:
+                st.rate_time += dt
+        return self.output

@@ -1,0 +1,1 @@
+"""ROS shells of the control cores."""

@@ -1,0 +1,1 @@
+"""Plant cores (no ROS): vehicle models, actuators, currents, waves, sensors, integration."""

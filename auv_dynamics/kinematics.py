@@ -1,0 +1,35 @@
+"""Rigid-body kinematics in the marine convention: NED world, FRD body, zyx Euler angles.
+
+Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control* (2nd ed., 2021):
+rotation matrix R(Θ) eq. (2.18), Euler-rate matrix T(Θ) eq. (2.41), and the 6-DOF
+kinematic equation η̇ = J(η) ν eq. (2.53). Written with scalar ``math`` calls: for
+3-vectors numpy's per-call overhead is larger than the arithmetic.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def rotation_matrix(phi: float, theta: float, psi: float) -> np.ndarray:
+    """R_b^n(Θ): body FRD → world NED rotation, Fossen (2021) eq. (2.18)."""
+    cphi, sphi = math.cos(phi), math.sin(phi)
+    cth, sth = math.cos(theta), math.sin(theta)
+    cpsi, spsi = math.cos(psi), math.sin(psi)
+    return np.array(
+        [
+            [cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth],
+            [spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi],
+            [-sth, cth * sphi, cth * cphi],
+        ]
+    )
+
+
+def wrap_angle(angle: float) -> float:
+    """Wrap an angle to (-π, π]."""
+    wrapped = math.fmod(angle + math.pi, 2.0 * math.pi)
+    if wrapped <= 0.0:
+        wrapped += 2.0 * math.pi
+    return wrapped - math.pi

@@ -1,0 +1,117 @@
+"""The plant core: a vehicle model in its environment, integrated by fixed-step RK4.
+
+One ``Plant`` owns the 12-state x = [ν; η] (Fossen 2021 eq. (2.53) ordering ν first), the
+actuator servos, the current and the sea. ``advance(command, steps)`` holds the command
+(zero-order hold) over ``steps`` integration steps of ``dt``. Per step: the current
+advances (Gauss-Markov), the wave load τ_w is evaluated at the start of the step and held
+over it, the state is integrated by classical RK4 with the actuator positions held, then
+the servos move towards the command. No rclpy here: the plant node and the headless
+runner drive the same object.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from auv_dynamics.actuators import ActuatorBank
+from auv_dynamics.current import Current
+from auv_dynamics.kinematics import rotation_matrix
+from auv_dynamics.models import MODELS
+from auv_dynamics.vehicle import VehicleParams
+from auv_dynamics.waves import WaveField
+
+_ZERO6 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """Initial pose (NED position m, Euler angles rad), body velocity and actuator positions."""
+
+    position: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    attitude: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    velocity: tuple[float, float, float, float, float, float] = _ZERO6
+    actuators: Sequence[float] = ()
+
+
+class Plant:
+    """Vehicle + environment, stepped in fixed RK4 steps of ``dt`` seconds."""
+
+    def __init__(
+        self,
+        vehicle: VehicleParams,
+        dt: float,
+        initial: InitialState,
+        current: Current | None = None,
+        waves: WaveField | None = None,
+    ) -> None:
+        model = MODELS[vehicle.model]
+        self.vehicle = vehicle
+        self.dt = dt
+        self.current = current
+        self.waves = waves
+        self._f = model.make_derivatives(vehicle)
+        self.actuators = ActuatorBank(vehicle.actuators, dt)
+        if initial.actuators:
+            self.actuators.reset(initial.actuators)
+        self.x: list[float] = [*initial.velocity, *initial.position, *initial.attitude]
+        self.step_count = 0
+        self._tau: list[float] = list(_ZERO6)
+
+    @property
+    def time(self) -> float:
+        """Simulation time, s (step count × dt, so it never accumulates rounding)."""
+        return self.step_count * self.dt
+
+    @property
+    def current_ned(self) -> tuple[float, float, float]:
+        """Water velocity at the vehicle, NED, m/s."""
+        return self.current.velocity_ned if self.current is not None else (0.0, 0.0, 0.0)
+
+    def rotation(self) -> np.ndarray:
+        """R_b^n at the current attitude."""
+        return rotation_matrix(self.x[9], self.x[10], self.x[11])
+
+    def wave_elevation(self) -> float:
+        """Sea-surface elevation above the vehicle, m (0 in calm water)."""
+        if self.waves is None:
+            return 0.0
+        return self.waves.elevation(self.x[6], self.x[7], self.time)
+
+    def derivatives(self) -> list[float]:
+        """ẋ at the present state, actuator positions and environment."""
+        return self._f(self.x, self.actuators.positions, self.current_ned, self._tau)
+
+    def advance(self, command: Sequence[float], steps: int) -> None:
+        """Hold ``command`` (vehicle joint order) for ``steps`` integration steps."""
+        f, h = self._f, self.dt
+        h2, h6 = h / 2.0, h / 6.0
+        current, waves, bank = self.current, self.waves, self.actuators
+        for _ in range(steps):
+            x = self.x
+            if current is not None:
+                current.step()
+                c = current.velocity_ned
+            else:
+                c = (0.0, 0.0, 0.0)
+            if waves is not None:
+                self._tau = waves.loads(
+                    (x[6], x[7], x[8]), rotation_matrix(x[9], x[10], x[11]), self.step_count * h
+                )
+            tau, d = self._tau, bank.positions
+            k1 = f(x, d, c, tau)
+            k2 = f([a + h2 * b for a, b in zip(x, k1)], d, c, tau)
+            k3 = f([a + h2 * b for a, b in zip(x, k2)], d, c, tau)
+            k4 = f([a + h * b for a, b in zip(x, k3)], d, c, tau)
+            self.x = [
+                a + h6 * (b1 + 2.0 * (b2 + b3) + b4)
+                for a, b1, b2, b3, b4 in zip(x, k1, k2, k3, k4)
+            ]
+            bank.step(command)
+            self.step_count += 1
+        if not all(map(math.isfinite, self.x)):
+            msg = f'plant state diverged at t = {self.time:.3f} s: {self.x}'
+            raise FloatingPointError(msg)

@@ -1,0 +1,94 @@
+"""A simulated vehicle in its sea with its sensors, stepped per control period.
+
+``World`` is what both the plant node and the headless runner drive: at control step k
+(t_k = k·T_c) read ``truth`` and the sensors that are due, then ``step(command)`` holds the
+command over T_c. Randomness comes from one seed through ``numpy.random.SeedSequence``,
+spawned into independent streams (current, waves, IMU, DVL, depth), so the same seed gives
+the same trajectory everywhere.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from auv_dynamics.current import Current, CurrentParams
+from auv_dynamics.plant import InitialState, Plant
+from auv_dynamics.sensors import DepthReading, DvlReading, ImuReading, SensorParams, SensorSuite
+from auv_dynamics.vehicle import VehicleParams
+from auv_dynamics.waves import WaveField, WaveParams
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """Everything a world is made of."""
+
+    vehicle: VehicleParams
+    dt: float
+    control_period: float
+    initial: InitialState
+    sensors: SensorParams
+    current: CurrentParams | None
+    waves: WaveParams | None
+    seed: int
+
+
+@dataclass(frozen=True)
+class SensorSample:
+    """The readings due at one control step (None where a sensor is not due)."""
+
+    imu: ImuReading | None
+    dvl: DvlReading | None
+    depth: DepthReading | None
+
+
+class World:
+    """Plant + environment + sensors."""
+
+    def __init__(self, config: WorldConfig) -> None:
+        self.config = config
+        streams = [np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(5)]
+        body = config.vehicle.rigid_body
+        current = Current(config.current, config.dt, streams[0]) if config.current else None
+        waves = (
+            WaveField(config.waves, streams[1], body.length, body.displaced_volume, body.rho)
+            if config.waves
+            else None
+        )
+        self.plant = Plant(config.vehicle, config.dt, config.initial, current, waves)
+        self.sensors = SensorSuite(config.sensors, tuple(streams[2:5]), body.rho, body.g)
+        self.substeps = round(config.control_period / config.dt)
+        sp = config.sensors
+        self._every = tuple(
+            max(1, round(1.0 / (rate * config.control_period)))
+            for rate in (sp.imu_rate, sp.dvl_rate, sp.depth_rate)
+        )
+        self.k = 0
+
+    @property
+    def time(self) -> float:
+        """t_k, s."""
+        return self.k * self.config.control_period
+
+    @property
+    def time_ns(self) -> int:
+        """t_k in integer nanoseconds (exact: k · T_c in ns)."""
+        return self.k * round(self.config.control_period * 1e9)
+
+    def sample_sensors(self) -> SensorSample:
+        """Readings of the sensors due at step k (each stream advances only when sampled)."""
+        x, k = self.plant.x, self.k
+        imu_every, dvl_every, depth_every = self._every
+        imu = None
+        if k % imu_every == 0:
+            imu = self.sensors.imu(x, self.plant.derivatives(), self.plant.rotation())
+        dvl = self.sensors.dvl(x) if k % dvl_every == 0 else None
+        depth = self.sensors.depth(x) if k % depth_every == 0 else None
+        return SensorSample(imu, dvl, depth)
+
+    def step(self, command: Sequence[float]) -> None:
+        """Hold ``command`` over one control period."""
+        self.plant.advance(command, self.substeps)
+        self.k += 1

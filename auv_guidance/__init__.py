@@ -1,0 +1,1 @@
+"""Guidance cores (no ROS): route geometry, LOS/CTE laws and waypoint switching."""

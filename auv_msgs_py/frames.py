@@ -1,0 +1,87 @@
+"""The one frame boundary: marine NED/FRD inside the cores, REP-103 ENU/FLU on the wire.
+
+World: NED (x north, y east, z down) ↔ ENU (x east, y north, z up).
+Body:  FRD (x forward, y right, z down) ↔ FLU (x forward, y left, z up).
+
+Orientation: R_ENU^FLU = R_ENU^NED · R_NED^FRD(φ, θ, ψ) · R_FRD^FLU, which for zyx Euler
+angles is roll_ENU = φ, pitch_ENU = -θ, yaw_ENU = π/2 - ψ (REP-103; Fossen 2021 §2.2.1).
+Quaternions are (x, y, z, w), the geometry_msgs order. Pure math, no ROS imports.
+"""
+
+from __future__ import annotations
+
+import math
+
+from auv_dynamics.kinematics import wrap_angle
+
+Vec3 = tuple[float, float, float]
+Quat = tuple[float, float, float, float]
+
+MAP_FRAME = 'map'            # ENU world
+ODOM_FRAME = 'odom'
+BASE_FRAME = 'base_link'     # FLU body
+MAP_NED_FRAME = 'map_ned'    # REP-156-style names for the marine frames
+BASE_FRD_FRAME = 'base_link_frd'
+
+
+def ned_to_enu(v: Vec3) -> Vec3:
+    """A world vector or position NED → ENU."""
+    return (v[1], v[0], -v[2])
+
+
+def enu_to_ned(v: Vec3) -> Vec3:
+    """A world vector or position ENU → NED."""
+    return (v[1], v[0], -v[2])
+
+
+def frd_to_flu(v: Vec3) -> Vec3:
+    """A body vector FRD → FLU."""
+    return (v[0], -v[1], -v[2])
+
+
+def flu_to_frd(v: Vec3) -> Vec3:
+    """A body vector FLU → FRD."""
+    return (v[0], -v[1], -v[2])
+
+
+def euler_to_quaternion(roll: float, pitch: float, yaw: float) -> Quat:
+    """Quaternion (x, y, z, w) of zyx Euler angles (same convention in any frame pair)."""
+    cr, sr = math.cos(roll / 2.0), math.sin(roll / 2.0)
+    cp, sp = math.cos(pitch / 2.0), math.sin(pitch / 2.0)
+    cy, sy = math.cos(yaw / 2.0), math.sin(yaw / 2.0)
+    return (
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+        cr * cp * cy + sr * sp * sy,
+    )
+
+
+def quaternion_to_euler(q: Quat) -> Vec3:
+    """zyx Euler angles (roll, pitch, yaw) of a unit quaternion (x, y, z, w)."""
+    x, y, z, w = q
+    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    sinp = max(-1.0, min(1.0, 2.0 * (w * y - z * x)))
+    pitch = math.asin(sinp)
+    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return (roll, pitch, yaw)
+
+
+def euler_ned_to_enu(phi: float, theta: float, psi: float) -> Vec3:
+    """Marine (φ, θ, ψ) of FRD in NED → (roll, pitch, yaw) of FLU in ENU."""
+    return (phi, -theta, wrap_angle(math.pi / 2.0 - psi))
+
+
+def euler_enu_to_ned(roll: float, pitch: float, yaw: float) -> Vec3:
+    """(roll, pitch, yaw) of FLU in ENU → marine (φ, θ, ψ) of FRD in NED."""
+    return (roll, -pitch, wrap_angle(math.pi / 2.0 - yaw))
+
+
+def attitude_ned_to_quaternion_enu(phi: float, theta: float, psi: float) -> Quat:
+    """The ENU/FLU orientation quaternion of a marine attitude."""
+    return euler_to_quaternion(*euler_ned_to_enu(phi, theta, psi))
+
+
+def quaternion_enu_to_attitude_ned(q: Quat) -> Vec3:
+    """Marine (φ, θ, ψ) of an ENU/FLU orientation quaternion."""
+    return euler_enu_to_ned(*quaternion_to_euler(q))

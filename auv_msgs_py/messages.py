@@ -1,0 +1,185 @@
+"""Builders and parsers for the contract's messages; every frame change goes through ``frames``.
+
+Builders take core quantities (NED/FRD, SI, rad, time in integer nanoseconds) and return
+ROS messages in ENU/FLU; parsers do the reverse and return None for a message carrying
+NaN or inf, which callers count and drop.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from geometry_msgs.msg import TwistWithCovarianceStamped, Vector3Stamped
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import FluidPressure, Imu, JointState
+
+from auv_msgs_py import frames
+
+NS = 1_000_000_000
+
+
+def stamp(t_ns: int) -> Time:
+    """builtin_interfaces/Time of an integer nanosecond time."""
+    return Time(sec=t_ns // NS, nanosec=t_ns % NS)
+
+
+def to_ns(t: Time) -> int:
+    """Integer nanoseconds of a builtin_interfaces/Time."""
+    return t.sec * NS + t.nanosec
+
+
+def seconds_to_ns(t: float) -> int:
+    """Round seconds to integer nanoseconds."""
+    return round(t * NS)
+
+
+def clock(t_ns: int) -> Clock:
+    """rosgraph_msgs/Clock at t."""
+    return Clock(clock=stamp(t_ns))
+
+
+def odometry(t_ns: int, x: Sequence[float], child_frame: str = frames.BASE_FRAME,
+             frame: str = frames.MAP_FRAME, covariance: Sequence[float] | None = None) -> Odometry:
+    """Odometry of the 12-state x = [u v w p q r N E D φ θ ψ] (NED/FRD) in ENU/FLU."""
+    msg = Odometry()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frame
+    msg.child_frame_id = child_frame
+    p = msg.pose.pose.position
+    p.x, p.y, p.z = frames.ned_to_enu((x[6], x[7], x[8]))
+    o = msg.pose.pose.orientation
+    o.x, o.y, o.z, o.w = frames.attitude_ned_to_quaternion_enu(x[9], x[10], x[11])
+    lin = msg.twist.twist.linear
+    lin.x, lin.y, lin.z = frames.frd_to_flu((x[0], x[1], x[2]))
+    ang = msg.twist.twist.angular
+    ang.x, ang.y, ang.z = frames.frd_to_flu((x[3], x[4], x[5]))
+    if covariance is not None:
+        msg.pose.covariance = [float(c) for c in covariance]
+    return msg
+
+
+def state_from_odometry(msg: Odometry) -> list[float] | None:
+    """The 12-state (NED/FRD) of an Odometry, or None if any field is not finite."""
+    p, o = msg.pose.pose.position, msg.pose.pose.orientation
+    lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
+    raw = (p.x, p.y, p.z, o.x, o.y, o.z, o.w, lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
+    if not all(map(math.isfinite, raw)):
+        return None
+    return [
+        *frames.flu_to_frd((lin.x, lin.y, lin.z)),
+        *frames.flu_to_frd((ang.x, ang.y, ang.z)),
+        *frames.enu_to_ned((p.x, p.y, p.z)),
+        *frames.quaternion_enu_to_attitude_ned((o.x, o.y, o.z, o.w)),
+    ]
+
+
+def imu(t_ns: int, attitude: Sequence[float], rates: Sequence[float], specific_force: Sequence[float],
+        attitude_var: float, rate_var: float, accel_var: float) -> Imu:
+    """sensor_msgs/Imu in base_link (FLU) from marine attitude, FRD rates and specific force."""
+    msg = Imu()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.BASE_FRAME
+    o = msg.orientation
+    o.x, o.y, o.z, o.w = frames.attitude_ned_to_quaternion_enu(*attitude)
+    a = msg.angular_velocity
+    a.x, a.y, a.z = frames.frd_to_flu(tuple(rates))  # type: ignore[arg-type]
+    f = msg.linear_acceleration
+    f.x, f.y, f.z = frames.frd_to_flu(tuple(specific_force))  # type: ignore[arg-type]
+    msg.orientation_covariance = _diag3(attitude_var)
+    msg.angular_velocity_covariance = _diag3(rate_var)
+    msg.linear_acceleration_covariance = _diag3(accel_var)
+    return msg
+
+
+def dvl(t_ns: int, velocity: Sequence[float], var: float) -> TwistWithCovarianceStamped:
+    """Bottom-lock DVL velocity (FRD in, FLU out) as TwistWithCovarianceStamped."""
+    msg = TwistWithCovarianceStamped()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.BASE_FRAME
+    lin = msg.twist.twist.linear
+    lin.x, lin.y, lin.z = frames.frd_to_flu(tuple(velocity))  # type: ignore[arg-type]
+    cov = [0.0] * 36
+    for i in range(3):
+        cov[7 * i] = var
+    msg.twist.covariance = cov
+    return msg
+
+
+def depth(t_ns: int, pressure: float, var: float) -> FluidPressure:
+    """Absolute pressure at the depth sensor, Pa."""
+    msg = FluidPressure()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.BASE_FRAME
+    msg.fluid_pressure = pressure
+    msg.variance = var
+    return msg
+
+
+def current(t_ns: int, velocity_ned: Sequence[float]) -> Vector3Stamped:
+    """Water velocity at the vehicle, in the ENU map frame."""
+    msg = Vector3Stamped()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.MAP_FRAME
+    msg.vector.x, msg.vector.y, msg.vector.z = frames.ned_to_enu(tuple(velocity_ned))  # type: ignore[arg-type]
+    return msg
+
+
+def joint_state(t_ns: int, names: Sequence[str], fins: Sequence[bool], values: Sequence[float]) -> JointState:
+    """Actuator command/state: fin angle in ``position``, thruster rad/s in ``velocity``.
+
+    position, velocity and effort are filled for every joint (unused entries 0.0): rosbags'
+    CDR reader rejects the padding Fast-CDR writes after empty trailing arrays.
+    """
+    msg = JointState()
+    msg.header.stamp = stamp(t_ns)
+    msg.name = list(names)
+    msg.position = [v if fin else 0.0 for v, fin in zip(values, fins, strict=True)]
+    msg.velocity = [0.0 if fin else v for v, fin in zip(values, fins, strict=True)]
+    msg.effort = [0.0] * len(names)
+    return msg
+
+
+def command_from_joint_state(msg: JointState, names: Sequence[str], fins: Sequence[bool],
+                             previous: Sequence[float]) -> list[float] | None:
+    """Joint values in ``names`` order; joints the message omits keep ``previous``.
+
+    None if a named joint's value is missing from its array or is not finite.
+    """
+    out = list(previous)
+    index = {n: i for i, n in enumerate(names)}
+    for k, name in enumerate(msg.name):
+        i = index.get(name)
+        if i is None:
+            continue
+        arr = msg.position if fins[i] else msg.velocity
+        if k >= len(arr) or not math.isfinite(arr[k]):
+            return None
+        out[i] = float(arr[k])
+    return out
+
+
+def status(name: str, state: str, reason: str = '', values: Mapping[str, object] | None = None,
+           error: bool = False) -> DiagnosticStatus:
+    """A DiagnosticStatus with message = state and key/values {state, reason, ...}."""
+    msg = DiagnosticStatus()
+    msg.level = DiagnosticStatus.ERROR if error else DiagnosticStatus.OK
+    msg.name = name
+    msg.message = state
+    msg.hardware_id = 'auv_gnc'
+    kv = [KeyValue(key='state', value=state), KeyValue(key='reason', value=reason)]
+    kv += [KeyValue(key=str(k), value=str(v)) for k, v in (values or {}).items()]
+    msg.values = kv
+    return msg
+
+
+def status_values(msg: DiagnosticStatus) -> dict[str, str]:
+    """The key/values of a DiagnosticStatus as a dict."""
+    return {kv.key: kv.value for kv in msg.values}
+
+
+def _diag3(var: float) -> list[float]:
+    return [var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, var]

@@ -1,0 +1,61 @@
+"""Topic names and QoS of the contract (documented in README.md, "The message contract").
+
+QoS is described here as plain data so the recorder can write it into bag metadata;
+``auv_msgs_py.qos.to_rclpy`` turns a spec into an rclpy QoSProfile.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class QosSpec:
+    """Reliability, durability and history depth of one topic."""
+
+    reliable: bool = True
+    transient_local: bool = False
+    depth: int = 10
+
+
+STREAM = QosSpec()                                   # every sample matters (lockstep)
+LATCHED = QosSpec(transient_local=True, depth=1)     # last value for late joiners
+READY = QosSpec(depth=10)
+
+
+@dataclass(frozen=True)
+class Topic:
+    """A contract topic: name, ROS type (pkg/msg/Type) and QoS."""
+
+    name: str
+    type: str
+    qos: QosSpec = STREAM
+
+
+CLOCK = Topic('/clock', 'rosgraph_msgs/msg/Clock')
+TRUTH_ODOM = Topic('/truth/odom', 'nav_msgs/msg/Odometry')
+IMU = Topic('/sensors/imu', 'sensor_msgs/msg/Imu')
+DVL = Topic('/sensors/dvl', 'geometry_msgs/msg/TwistWithCovarianceStamped')
+DEPTH = Topic('/sensors/depth', 'sensor_msgs/msg/FluidPressure')
+NAV_ODOM = Topic('/nav/odom', 'nav_msgs/msg/Odometry')
+MISSION_PATH = Topic('/mission/path', 'nav_msgs/msg/Path', LATCHED)
+MISSION_STATUS = Topic('/mission/status', 'diagnostic_msgs/msg/DiagnosticStatus', LATCHED)
+CONTROL_COMMAND = Topic('/control/command', 'sensor_msgs/msg/JointState')
+ACTUATOR_COMMAND = Topic('/actuators/command', 'sensor_msgs/msg/JointState')
+ACTUATOR_STATE = Topic('/actuators/state', 'sensor_msgs/msg/JointState')
+CURRENT = Topic('/env/current', 'geometry_msgs/msg/Vector3Stamped')
+WAVE_ELEVATION = Topic('/env/wave_elevation', 'std_msgs/msg/Float64')
+PLANT_STATUS = Topic('/sim/plant_status', 'diagnostic_msgs/msg/DiagnosticStatus', LATCHED)
+LIMITER_STATUS = Topic('/control/limiter_status', 'diagnostic_msgs/msg/DiagnosticStatus', LATCHED)
+GRAPH_READY = Topic('/sim/ready', 'std_msgs/msg/String', READY)
+
+#: Everything the recorder takes by default.
+CONTRACT: tuple[Topic, ...] = (
+    CLOCK, TRUTH_ODOM, IMU, DVL, DEPTH, NAV_ODOM, MISSION_PATH, MISSION_STATUS,
+    CONTROL_COMMAND, ACTUATOR_COMMAND, ACTUATOR_STATE, CURRENT, WAVE_ELEVATION,
+    PLANT_STATUS, LIMITER_STATUS,
+)
+BY_NAME: dict[str, Topic] = {t.name: t for t in (*CONTRACT, GRAPH_READY)}
+
+#: Mission status values (DiagnosticStatus.message; the 'state' key holds the same word).
+RUNNING, COMPLETE, ABORTED = 'running', 'complete', 'aborted'

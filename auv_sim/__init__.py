@@ -1,0 +1,1 @@
+"""Tooling of auv_gnc: scenarios, launcher, recorder, headless runner and analysis."""

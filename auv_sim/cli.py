@@ -1,0 +1,97 @@
+"""`auv-sim`: run scenarios (multi-process, in-process or headless) and list them."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+from auv_sim.errors import AuvSimError
+from auv_sim.scenario import MODES, list_scenarios, load_scenario
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog='auv-sim', description=__doc__)
+    sub = p.add_subparsers(dest='command', required=True)
+    run = sub.add_parser('run', help='run a scenario')
+    run.add_argument('scenario', help='a name under config/scenarios/ or a path to a YAML file')
+    run.add_argument('--sea', help='sea state: calm, current, waves, or a+b combinations')
+    run.add_argument('--seed', type=int, help='seed of every random source (default: the scenario\'s)')
+    run.add_argument('--bag', type=Path, help='rosbag2 directory to create (default runs/<scenario>-<time>/)')
+    run.add_argument('--mode', choices=MODES, default='lockstep')
+    where = run.add_mutually_exclusive_group()
+    where.add_argument('--in-process', action='store_true', help='all nodes in this process')
+    where.add_argument('--headless', action='store_true', help='the cores without ROS (no bag)')
+    run.add_argument('--quiet', action='store_true', help='no progress lines')
+    sub.add_parser('list', help='list scenarios')
+    return p
+
+
+def _summary_lines(result: object) -> list[str]:
+    from auv_sim.launcher import RunResult
+
+    assert isinstance(result, RunResult)
+    lines = [
+        f'result      : {"complete" if result.ok else "FAILED"} ({result.reason})',
+        f'sim time    : {result.sim_time:.2f} s in {result.wall_time:.2f} s wall '
+        f'({result.real_time_factor:.1f}x real time)',
+        f'plant steps : {result.plant.get("steps", "?")}, timed out {result.plant.get("timeouts", "?")}, '
+        f'rejected commands {result.plant.get("rejected", "?")}',
+    ]
+    sat = {k: v for k, v in result.limiter.items() if k.endswith('_fraction')}
+    if sat:
+        joints = sorted({k.split('.')[0] for k in sat})
+        lines.append('saturation  : ' + ', '.join(
+            f'{j} amp {float(sat[f"{j}.amplitude_fraction"]):.1%} rate {float(sat[f"{j}.rate_fraction"]):.1%}'
+            for j in joints))
+    if result.bag is not None:
+        lines.append(f'bag         : {result.bag}')
+    return lines
+
+
+def _run(args: argparse.Namespace) -> int:
+    scenario = load_scenario(args.scenario, sea=args.sea, seed=args.seed, mode=args.mode)
+    if args.headless:
+        from auv_sim.headless import run_headless
+
+        start = time.monotonic()
+        res = run_headless(scenario)
+        wall = time.monotonic() - start
+        print(f'headless {scenario.name} (sea {scenario.sea.name}, seed {scenario.seed}): '
+              f'{res.t[-1]:.1f} s simulated in {wall:.2f} s ({res.t[-1] / wall:.0f}x real time)')
+        return 0 if res.complete else 1
+    from auv_sim.launcher import RunOptions, check_bag_target, run_in_process, run_multi_process
+
+    bag = args.bag or Path('runs') / f'{scenario.name}-{time.strftime("%Y%m%d-%H%M%S")}'
+    check_bag_target(bag)
+    opts = RunOptions(args.scenario, args.sea, args.seed, args.mode, bag, args.in_process, quiet=args.quiet)
+    how = 'in-process' if args.in_process else 'multi-process'
+    print(f'running {scenario.name} (sea {scenario.sea.name}, seed {scenario.seed}, {args.mode}, {how})',
+          flush=True)
+    result = (run_in_process if args.in_process else run_multi_process)(scenario, opts)
+    for line in _summary_lines(result):
+        print(line)
+    return 0 if result.ok else 1
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of `auv-sim`."""
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == 'list':
+            for name in list_scenarios():
+                print(f'{name:20s} {load_scenario(name).description}')
+            return 0
+        return _run(args)
+    except AuvSimError as exc:
+        print(f'auv-sim: {exc}', file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print('auv-sim: interrupted', file=sys.stderr)
+        return 130
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

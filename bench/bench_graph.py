@@ -1,0 +1,35 @@
+"""Node-graph real-time factor (sim s per wall s) in lockstep: multi-process and in-process.
+
+Targets: multi-process ≥ 20x, in-process ≥ 50x at the default rates (20 Hz lockstep).
+The multi-process figure is for the whole launcher run, start-up included.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from auv_sim.launcher import RunOptions, run_in_process
+from auv_sim.scenario import load_scenario
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        sc = load_scenario('turning_circle')
+        res = run_in_process(sc, RunOptions('turning_circle', None, None, 'lockstep', Path(tmp) / 'a', True,
+                                            quiet=True))
+        print(f'in-process    lockstep turning_circle: {res.real_time_factor:6.1f}x real time '
+              f'({res.sim_time:.0f} s sim, stepping only)')
+        start = time.monotonic()
+        subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'run', 'turning_circle', '--bag', str(Path(tmp) / 'b'),
+                        '--quiet'], check=True, capture_output=True)
+        wall = time.monotonic() - start
+        print(f'multi-process lockstep turning_circle: {sc.open_loop.duration / wall:6.1f}x real time '
+              f'({sc.open_loop.duration:.0f} s sim in {wall:.1f} s wall, start-up and shutdown included)')
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,136 @@
+"""launch_testing-style graph tests: the real nodes on executors with Contexts of their own."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import rclpy
+from nav_msgs.msg import Odometry
+from rclpy.context import Context
+from rclpy.experimental import EventsExecutor
+from rclpy.signals import SignalHandlerOptions
+from rosbags.highlevel import AnyReader
+from rosbags.typesys import Stores, get_typestore
+
+from auv_msgs_py import messages as mm
+from auv_sim.headless import run_headless
+from auv_sim.launcher import RunOptions, run_in_process
+from auv_sim.nodes.registry import NODE_CLASSES
+from auv_sim.scenario import load_scenario
+
+pytestmark = pytest.mark.graph
+
+
+def _bag_truth(bag: Path) -> np.ndarray:
+    with AnyReader([bag], default_typestore=get_typestore(Stores.ROS2_JAZZY)) as reader:
+        conns = [c for c in reader.connections if c.topic == '/truth/odom']
+        rows = []
+        for c, _, raw in reader.messages(connections=conns):
+            msg = reader.deserialize(raw, c.msgtype)
+            p, o = msg.pose.pose.position, msg.pose.pose.orientation
+            rows.append([msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9, p.x, p.y, p.z, o.x, o.y, o.z, o.w])
+    return np.array(rows)
+
+
+def _headless_truth(scenario) -> np.ndarray:
+    res = run_headless(scenario)
+    rows = []
+    for t, x in zip(res.t, res.x, strict=True):
+        msg = mm.odometry(0, list(x))
+        p, o = msg.pose.pose.position, msg.pose.pose.orientation
+        rows.append([t, p.x, p.y, p.z, o.x, o.y, o.z, o.w])
+    return np.array(rows)
+
+
+def test_in_process_graph_equals_headless_and_records_everything(short_scenario, tmp_path: Path) -> None:
+    path = short_scenario('turning_circle', 70.0)
+    scenario = load_scenario(str(path), sea='current+waves', seed=3)
+    bag = tmp_path / 'bag'
+    result = run_in_process(scenario, RunOptions(str(path), 'current+waves', 3, 'lockstep', bag, True, quiet=True))
+    assert result.ok, result.reason
+    assert result.plant['timeouts'] == '0' and result.plant['rejected'] == '0'
+    assert result.plant['steps'] == str(round(70.0 / 0.05))
+    graph = _bag_truth(bag)
+    headless = _headless_truth(scenario)
+    assert len(graph) == len(headless) == 1401  # t = 0 .. 70 s, every step recorded once
+    np.testing.assert_allclose(graph[:, 0], headless[:, 0], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(graph[:, 1:], headless[:, 1:], rtol=0, atol=1e-9)
+
+
+def test_same_seed_twice_identical_truth(short_scenario, tmp_path: Path) -> None:
+    path = short_scenario('drift', 20.0)
+    runs = []
+    for i in range(2):
+        sc = load_scenario(str(path), sea='current+waves', seed=11)
+        res = run_in_process(sc, RunOptions(str(path), 'current+waves', 11, 'lockstep', tmp_path / f'b{i}', True,
+                                            quiet=True))
+        assert res.ok, res.reason
+        runs.append(_bag_truth(tmp_path / f'b{i}'))
+    np.testing.assert_array_equal(runs[0], runs[1])
+
+
+def test_nodes_on_own_executor_answer_lockstep(short_scenario) -> None:
+    """Plant, open_loop and limiter in one Context; a probe spins until 2 s of truth arrived."""
+    path = short_scenario('turning_circle', 2.0, nodes=['plant', 'open_loop', 'limiter'])
+    context = Context()
+    rclpy.init(context=context, domain_id=77, signal_handler_options=SignalHandlerOptions.NO)
+    executor = EventsExecutor(context=context)
+    nodes = [NODE_CLASSES[k](context, {'scenario': str(path), 'use_sim_time': k != 'plant'})
+             for k in ('plant', 'open_loop', 'limiter')]
+    probe = rclpy.create_node('probe', context=context)
+    seen: list[Odometry] = []
+    probe.create_subscription(Odometry, '/truth/odom', seen.append, 10)
+    try:
+        for n in (*nodes, probe):
+            executor.add_node(n)
+        deadline = time.monotonic() + 30.0
+        while nodes[0].state != 'stopped' and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        assert nodes[0].state == 'stopped'
+        assert nodes[0].timeouts == 0
+        stamps = [mm.to_ns(m.header.stamp) for m in seen]
+        assert stamps[-1] == 2_000_000_000
+        assert seen[-1].pose.pose.position.y == pytest.approx(3.0, abs=0.01)  # 2 s north at 1.5 m/s
+    finally:
+        executor.shutdown()
+        for n in (*nodes, probe):
+            n.destroy_node()
+        rclpy.shutdown(context=context)
+
+
+def test_multi_process_launcher_end_to_end(short_scenario, tmp_path: Path) -> None:
+    path = short_scenario('turning_circle', 20.0)
+    bag = tmp_path / 'run'
+    out = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'run', str(path), '--sea', 'waves', '--bag', str(bag),
+                          '--quiet'], capture_output=True, text=True, timeout=180, check=False)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert 'timed out 0' in out.stdout
+    truth = _bag_truth(bag)
+    assert truth[-1, 0] == 20.0 and len(truth) == 401
+    leftovers = subprocess.run(['pgrep', '-f', str(path)], capture_output=True, text=True, check=False)
+    assert leftovers.stdout.strip() == ''
+
+
+def test_launcher_reports_a_dying_node(short_scenario, tmp_path: Path) -> None:
+    path = short_scenario('turning_circle', 20.0)
+    bag = tmp_path / 'run'
+    proc = subprocess.Popen([sys.executable, '-m', 'auv_sim.cli', 'run', str(path), '--bag', str(bag)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.monotonic() + 60
+    pids: list[str] = []
+    while not pids and time.monotonic() < deadline:
+        pids = subprocess.run(['pgrep', '-f', 'open_loop_node.*' + str(path)], capture_output=True, text=True,
+                              check=False).stdout.split()
+    assert pids
+    pid = pids[0]
+    subprocess.run(['kill', '-9', pid], check=True)
+    out, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 1
+    assert "node 'open_loop' died" in out
+    leftovers = subprocess.run(['pgrep', '-f', str(path)], capture_output=True, text=True, check=False)
+    assert leftovers.stdout.strip() == ''

@@ -1,0 +1,99 @@
+"""Bad input gets one clear error naming the field and the allowed range."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from auv_sim.errors import ConfigError
+from auv_sim.scenario import list_scenarios, load_scenario
+
+BASE = yaml.safe_load((Path(__file__).parents[1] / 'config/scenarios/turning_circle.yaml').read_text())
+
+
+def _write(tmp_path: Path, data: object, name: str = 's.yaml') -> Path:
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data) if not isinstance(data, str) else data)
+    return path
+
+
+def _with(**changes: object) -> dict:
+    data = yaml.safe_load(yaml.safe_dump(BASE))
+    for dotted, value in changes.items():
+        keys = dotted.split('__')
+        d = data
+        for k in keys[:-1]:
+            d = d[k]
+        d[keys[-1]] = value
+    return data
+
+
+def test_every_shipped_scenario_loads_in_every_sea() -> None:
+    for name in list_scenarios():
+        for sea in ('calm', 'current', 'waves', 'current+waves'):
+            assert load_scenario(name, sea=sea).sea.name == sea
+
+
+def test_degrees_become_radians() -> None:
+    sc = load_scenario('turning_circle')
+    assert sc.open_loop.rows[1][0] == pytest.approx(math.radians(20.0))
+    assert sc.vehicle.actuator('rudder').limits.amplitude == pytest.approx(math.pi / 3)
+
+
+@pytest.mark.parametrize(('changes', 'message'), [
+    ({'timing__dt': -0.01}, 'scenario.timing.dt: must be a finite number in (0, 0.1], got -0.01'),
+    ({'timing__dt': float('nan')}, 'scenario.timing.dt: must be a finite number in (0, 0.1], got nan'),
+    ({'timing__control_period': 0.055}, 'scenario.timing.control_period: must be a whole multiple of dt'),
+    ({'time_limit': 0}, 'scenario.time_limit: must be a finite number > 0'),
+    ({'vehicle': 'titanic'}, "scenario.vehicle: unknown vehicle 'titanic'; known: nps_auv2"),
+    ({'sea': 'storm'}, "sea: unknown sea 'storm'"),
+    ({'initial__position': [0, 0, -5]}, 'scenario.initial.position: depth (third, NED down) must be >= 0'),
+    ({'command_source__table': [{'t': 0, 'rudder_deg': 75}]},
+     'scenario.command_source.table[0].rudder_deg: must be a finite number in [-60, 60], got 75'),
+    ({'command_source__table': [{'t': 0}, {'t': 0}]},
+     'scenario.command_source.table[1].t: must increase strictly'),
+    ({'timing__dtt': 0.01}, 'scenario.timing.dtt: unknown field; allowed: dt, control_period, step_timeout'),
+])
+def test_bad_scenarios_name_the_field(tmp_path: Path, changes: dict, message: str) -> None:
+    with pytest.raises(ConfigError) as err:
+        load_scenario(str(_write(tmp_path, _with(**changes))))
+    assert message in str(err.value)
+
+
+def test_missing_field_and_invalid_yaml(tmp_path: Path) -> None:
+    data = _with()
+    del data['vehicle']
+    with pytest.raises(ConfigError, match=r'scenario\.vehicle: missing required field'):
+        load_scenario(str(_write(tmp_path, data)))
+    with pytest.raises(ConfigError, match='invalid YAML'):
+        load_scenario(str(_write(tmp_path, 'name: [unclosed', 'bad.yaml')))
+
+
+def test_limits_of_the_wrong_sign_are_rejected(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    cfg = tmp_path / 'config'
+    (cfg / 'vehicles').mkdir(parents=True)
+    (cfg / 'scenarios').mkdir()
+    root = Path(__file__).parents[1] / 'config'
+    vehicle = yaml.safe_load((root / 'vehicles/nps_auv2.yaml').read_text())
+    vehicle['actuators']['rudder']['limits']['rate_max_deg'] = -20.0
+    (cfg / 'vehicles/nps_auv2.yaml').write_text(yaml.safe_dump(vehicle))
+    (cfg / 'seas.yaml').write_text((root / 'seas.yaml').read_text())
+    monkeypatch.setenv('AUV_GNC_CONFIG', str(cfg))
+    with pytest.raises(ConfigError, match=r'vehicle nps_auv2.actuators.rudder.limits.rate_max_deg: must be a finite '
+                                          r'number > 0, got -20'):
+        load_scenario(str(_write(tmp_path, _with())))
+
+
+def test_cli_bad_input_exits_2_and_starts_nothing(tmp_path: Path) -> None:
+    bag = tmp_path / 'bag'
+    out = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'run', 'turning_circle', '--sea', 'storm',
+                          '--bag', str(bag)], capture_output=True, text=True, timeout=60, check=False)
+    assert out.returncode == 2
+    assert out.stderr.strip().startswith("auv-sim: sea: unknown sea 'storm'")
+    assert 'Traceback' not in out.stderr
+    assert not bag.exists()
