@@ -2,11 +2,12 @@
 
 One ``Plant`` owns the 12-state x = [ν; η] (Fossen 2021 eq. (2.53) ordering ν first), the
 actuator servos, the current and the sea. ``advance(command, steps)`` holds the command
-(zero-order hold) over ``steps`` integration steps of ``dt``. Per step: the current
-advances (Gauss-Markov), the wave load τ_w is evaluated at the start of the step and held
-over it, the state is integrated by classical RK4 with the actuator positions held, then
-the servos move towards the command. No rclpy here: the plant node and the headless
-runner drive the same object.
+(zero-order hold) over ``steps`` integration steps of ``dt``. The wave load τ_w is
+evaluated at the start of each ``advance`` call (the control period, 20 Hz by default: at
+least 28 samples per encounter period of the shortest component of a sea-state-5 spectrum)
+and held over it. Per step: the current advances (Gauss-Markov), the state is integrated
+by classical RK4 with the actuator positions held, then the servos move towards the
+command. No rclpy here: the plant node and the headless runner drive the same object.
 """
 
 from __future__ import annotations
@@ -89,7 +90,11 @@ class Plant:
         """Hold ``command`` (vehicle joint order) for ``steps`` integration steps."""
         f, h = self._f, self.dt
         h2, h6 = h / 2.0, h / 6.0
-        current, waves, bank = self.current, self.waves, self.actuators
+        current, bank = self.current, self.actuators
+        if self.waves is not None:
+            x = self.x
+            self._tau = self.waves.loads((x[6], x[7], x[8]), self.rotation(), self.time)
+        tau = self._tau
         for _ in range(steps):
             x = self.x
             if current is not None:
@@ -97,11 +102,7 @@ class Plant:
                 c = current.velocity_ned
             else:
                 c = (0.0, 0.0, 0.0)
-            if waves is not None:
-                self._tau = waves.loads(
-                    (x[6], x[7], x[8]), rotation_matrix(x[9], x[10], x[11]), self.step_count * h
-                )
-            tau, d = self._tau, bank.positions
+            d = bank.positions
             k1 = f(x, d, c, tau)
             k2 = f([a + h2 * b for a, b in zip(x, k1)], d, c, tau)
             k3 = f([a + h2 * b for a, b in zip(x, k2)], d, c, tau)

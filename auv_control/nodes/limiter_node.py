@@ -14,7 +14,6 @@ from typing import Any
 from rclpy.context import Context
 from sensor_msgs.msg import JointState
 
-from auv_dynamics.vehicle import ActuatorKind
 from auv_msgs_py import messages as mm
 from auv_msgs_py import topics as tp
 from auv_sim.headless import make_limiter
@@ -30,9 +29,6 @@ class LimiterNode(ScenarioNode):
 
     def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
         super().__init__(context, overrides)
-        vehicle = self.scenario.vehicle
-        self._names = vehicle.actuator_names
-        self._fins = tuple(a.kind is ActuatorKind.FIN for a in vehicle.actuators)
         self.limiter = make_limiter(self.scenario)
         self._out = self.publisher(tp.ACTUATOR_COMMAND)
         self._status = self.publisher(tp.LIMITER_STATUS)
@@ -41,16 +37,16 @@ class LimiterNode(ScenarioNode):
 
     def _on_command(self, msg: JointState) -> None:
         t_ns = mm.to_ns(msg.header.stamp)
-        command = mm.command_from_joint_state(msg, self._names, self._fins, self.limiter.output)
+        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fins, self.limiter.output)
         out = self.limiter(t_ns / 1e9, command if command is not None else (math.nan,))
-        self._out.publish(mm.joint_state(t_ns, self._names, self._fins, out))
+        self._out.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fins, out))
         self._n += 1
         if self._n % STATUS_EVERY == 0:
             self._publish_status()
 
     def _publish_status(self) -> None:
         values: dict[str, object] = {'rejected': self.limiter.rejected}
-        for name, st in zip(self._names, self.limiter.stats, strict=True):
+        for name, st in zip(self.joint_names, self.limiter.stats, strict=True):
             values[f'{name}.amplitude_fraction'] = f'{st.amplitude_fraction:.4f}'
             values[f'{name}.rate_fraction'] = f'{st.rate_fraction:.4f}'
         self._status.publish(mm.status('limiter', 'running', '', values))

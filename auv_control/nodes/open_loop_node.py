@@ -11,7 +11,6 @@ from typing import Any
 from rclpy.context import Context
 from rosgraph_msgs.msg import Clock
 
-from auv_dynamics.vehicle import ActuatorKind
 from auv_msgs_py import messages as mm
 from auv_msgs_py import topics as tp
 from auv_sim.nodes.runtime import ScenarioNode, main_for
@@ -24,9 +23,6 @@ class OpenLoopNode(ScenarioNode):
 
     def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
         super().__init__(context, overrides)
-        vehicle = self.scenario.vehicle
-        self._names = vehicle.actuator_names
-        self._fins = tuple(a.kind is ActuatorKind.FIN for a in vehicle.actuators)
         self._table = self.scenario.open_loop
         self._cmd = self.publisher(tp.CONTROL_COMMAND)
         self._status = self.publisher(tp.MISSION_STATUS)
@@ -43,7 +39,7 @@ class OpenLoopNode(ScenarioNode):
             self._state = tp.COMPLETE
             self._status.publish(mm.status('mission', tp.COMPLETE, f'time table done at t = {t:.2f} s'))
             return
-        self._cmd.publish(mm.joint_state(t_ns, self._names, self._fins, self._table.command_at(t)))
+        self._cmd.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fins, self._table.command_at(t)))
 
 
 main = main_for(OpenLoopNode)

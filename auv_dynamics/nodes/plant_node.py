@@ -19,7 +19,6 @@ from rclpy.context import Context
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 
-from auv_dynamics.vehicle import ActuatorKind
 from auv_dynamics.world import World
 from auv_msgs_py import messages as mm
 from auv_msgs_py import topics as tp
@@ -40,10 +39,7 @@ class PlantNode(ScenarioNode):
         self._waiting_for = {n for n in self.get_parameter('wait_for').value if n}
         sc = self.scenario
         self.world = World(world_config(sc))
-        vehicle = sc.vehicle
-        self._names = vehicle.actuator_names
-        self._fins = tuple(a.kind is ActuatorKind.FIN for a in vehicle.actuators)
-        self._command = list(sc.initial.actuators or (0.0,) * len(self._names))
+        self._command = list(sc.initial.actuators or (0.0,) * len(self.joint_names))
         self._var = {
             'att': sc.sensors.attitude.sigma ** 2, 'gyro': sc.sensors.gyro.sigma ** 2,
             'acc': sc.sensors.accel.sigma ** 2, 'dvl': sc.sensors.dvl.sigma ** 2,
@@ -106,7 +102,7 @@ class PlantNode(ScenarioNode):
         self._pub[tp.CURRENT.name].publish(mm.current(t_ns, w.plant.current_ned))
         self._pub[tp.WAVE_ELEVATION.name].publish(Float64(data=w.plant.wave_elevation()))
         self._pub[tp.ACTUATOR_STATE.name].publish(
-            mm.joint_state(t_ns, self._names, self._fins, w.plant.actuators.positions))
+            mm.joint_state(t_ns, self.joint_names, self.joint_fins, w.plant.actuators.positions))
         if w.k % STATUS_EVERY == 0:
             self._publish_status()
         self._deadline = self.steady.now().nanoseconds + self._timeout_ns
@@ -121,7 +117,7 @@ class PlantNode(ScenarioNode):
     def _on_command(self, msg: JointState) -> None:
         if self.state != 'running':
             return
-        command = mm.command_from_joint_state(msg, self._names, self._fins, self._command)
+        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fins, self._command)
         if command is None:
             self.rejected += 1
             self.get_logger().warning(f'rejected non-finite /actuators/command ({self.rejected} so far)')

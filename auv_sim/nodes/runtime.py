@@ -27,6 +27,7 @@ from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
 from std_msgs.msg import String
 
+from auv_dynamics.vehicle import ActuatorKind
 from auv_msgs_py import topics as tp
 from auv_msgs_py.qos import to_rclpy
 from auv_msgs_py.topics import Topic
@@ -65,6 +66,9 @@ class ScenarioNode(Node):
             seed=None if seed < 0 else seed,
             mode=self.get_parameter('mode').value,
         )
+        vehicle = self.scenario.vehicle
+        self.joint_names = vehicle.actuator_names
+        self.joint_fins = tuple(a.kind is ActuatorKind.FIN for a in vehicle.actuators)
         self.record_topics = graph.recordable(self.scenario.nodes, self.get_parameter('record_topics').value)
         self._want_subs, self._want_pubs = graph.expected_peers(self.scenario.nodes, self.kind, self.record_topics)
         self._contract_pubs: dict[str, Publisher] = {}
