@@ -160,7 +160,9 @@ class Monitor(Node):
         if state in (tp.COMPLETE, tp.ABORTED):
             return f'mission {state}: {self.mission.get("reason", "")}'
         if self.plant.get('state') == 'stopped':
-            return f'plant stopped: {self.plant.get("reason", "")}'
+            reason = self.plant.get('reason', '')
+            # the plant stops on the mission status, which may reach us after the plant's
+            return reason if reason.startswith('mission ') else f'plant stopped: {reason}'
         return None
 
 
