@@ -3,11 +3,11 @@
 One ``Plant`` owns the 12-state x = [ν; η] (Fossen 2021 eq. (2.53) ordering ν first), the
 actuator servos, the current and the sea. ``advance(command, steps)`` holds the command
 (zero-order hold) over ``steps`` integration steps of ``dt``. The wave load τ_w is
-evaluated at the start of each ``advance`` call (the control period, 20 Hz by default: at
-least 28 samples per encounter period of the shortest component of a sea-state-5 spectrum)
-and held over it. Per step: the current advances (Gauss-Markov), the state is integrated
-by classical RK4 with the actuator positions held, then the servos move towards the
-command. No rclpy here: the plant node and the headless runner drive the same object.
+evaluated at the start of each ``advance`` call (the control period, 20 Hz by default) and
+held over it: the fastest sea-state-5 component (4 ω_p = 2.6 rad/s) met head-on at 1.5 m/s
+has ω_e = ω + ω²U/g ≈ 3.6 rad/s, a 1.7 s period, sampled ~35 times. Per step: the
+current advances (Gauss-Markov), the state is integrated by classical RK4 with the
+actuator positions held, then the servos move towards the command. No rclpy here: the plant node and the headless runner drive the same object.
 """
 
 from __future__ import annotations

@@ -154,15 +154,17 @@ class Monitor(Node):
         self.sim_time = mm.to_ns(msg.clock) / 1e9
         self.last_progress = time.monotonic()
 
-    def finished(self) -> str | None:
-        """Why the run is over, or None."""
+    def outcome(self) -> tuple[str, bool] | None:
+        """(why the run is over, whether the mission completed), or None while it runs.
+
+        A plant stopped by the mission is not an outcome of its own: the (transient-local)
+        mission status that stopped it decides, even when it reaches us after the plant's.
+        """
         state = self.mission.get('state')
         if state in (tp.COMPLETE, tp.ABORTED):
-            return f'mission {state}: {self.mission.get("reason", "")}'
-        if self.plant.get('state') == 'stopped':
-            reason = self.plant.get('reason', '')
-            # the plant stops on the mission status, which may reach us after the plant's
-            return reason if reason.startswith('mission ') else f'plant stopped: {reason}'
+            return f'mission {state}: {self.mission.get("reason", "")}', state == tp.COMPLETE
+        if self.plant.get('state') == 'stopped' and self.plant.get('cause') != 'mission':
+            return f'plant stopped: {self.plant.get("reason", "")}', False
         return None
 
 
@@ -196,10 +198,6 @@ def _await_plant_stopped(executor: EventsExecutor, monitor: Monitor, timeout: fl
         executor.spin_once(timeout_sec=0.05)
 
 
-def _end_state(reason: str) -> bool:
-    return reason.startswith(f'mission {tp.COMPLETE}')
-
-
 def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout) -> RunResult:
     """All nodes and the monitor on one EventsExecutor in this process."""
     from auv_sim.nodes.registry import NODE_CLASSES
@@ -218,15 +216,15 @@ def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdou
         executor.add_node(monitor)
         progress = Progress(scenario.open_loop.duration, out, opts.quiet)
         start = time.monotonic()
-        reason = None
-        while reason is None:
+        outcome = None
+        while outcome is None:
             executor.spin_once(timeout_sec=0.1)
             progress.update(monitor.sim_time)
-            reason = monitor.finished()
-            if reason is not None:
+            outcome = monitor.outcome()
+            if outcome is not None:
                 _await_plant_stopped(executor, monitor)
             elif time.monotonic() - monitor.last_progress > opts.stall_timeout:
-                reason = f'stalled: no sim-time progress for {opts.stall_timeout:g} s'
+                outcome = f'stalled: no sim-time progress for {opts.stall_timeout:g} s', False
         wall = time.monotonic() - start
         for node in nodes:
             node.finish()
@@ -234,7 +232,8 @@ def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdou
         deadline = time.monotonic() + 0.5
         while time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
-        return _result(_end_state(reason), reason, monitor, wall, opts.bag)
+        reason, ok = outcome
+        return _result(ok, reason, monitor, wall, opts.bag)
     finally:
         for node in nodes:
             node.close()
@@ -281,9 +280,9 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
                     break
             if reason is not None:
                 break
-            finished = monitor.finished()
-            if finished is not None:
-                reason, ok = finished, _end_state(finished)
+            outcome = monitor.outcome()
+            if outcome is not None:
+                reason, ok = outcome
                 _await_plant_stopped(executor, monitor)
             elif time.monotonic() - monitor.last_progress > opts.stall_timeout:
                 reason = f'stalled: no sim-time progress for {opts.stall_timeout:g} s (see {log_dir})'

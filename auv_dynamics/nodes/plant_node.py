@@ -61,6 +61,7 @@ class PlantNode(ScenarioNode):
         self._limit_k = round(sc.time_limit / sc.timing.control_period)
         self._period_ns = round(sc.timing.control_period * 1e9)
         self._watchdog = None
+        self._cause = ''
         self._publish_status()
 
     # --- start-up -------------------------------------------------------------------------
@@ -109,7 +110,7 @@ class PlantNode(ScenarioNode):
 
     def _advance(self) -> None:
         if self.world.k >= self._limit_k:
-            self._stop('time_limit')
+            self._stop('time_limit', 'time_limit')
             return
         self.world.step(self._command)
         self._publish_step()
@@ -147,12 +148,13 @@ class PlantNode(ScenarioNode):
 
     def _on_mission(self, msg: DiagnosticStatus) -> None:
         if msg.message in (tp.COMPLETE, tp.ABORTED):
-            self._stop(f'mission {msg.message}')
+            self._stop(f'mission {msg.message}', 'mission')
 
-    def _stop(self, reason: str) -> None:
+    def _stop(self, reason: str, cause: str) -> None:
         if self.state == 'stopped':
             return
         self.state = 'stopped'
+        self._cause = cause
         if self._watchdog is not None:
             self._watchdog.cancel()
         self._publish_status(reason)
@@ -164,6 +166,7 @@ class PlantNode(ScenarioNode):
         self._pub[tp.PLANT_STATUS.name].publish(mm.status('plant', self.state, reason, {
             'steps': self.world.k, 'sim_time': f'{self.world.time:.3f}', 'timeouts': self.timeouts,
             'rejected': self.rejected, 'stale': self.stale, 'mode': self.scenario.mode,
+            'cause': self._cause,
         }))
 
 
