@@ -7,7 +7,8 @@ evaluated at the start of each ``advance`` call (the control period, 20 Hz by de
 held over it: the fastest sea-state-5 component (4 ω_p = 2.6 rad/s) met head-on at 1.5 m/s
 has ω_e = ω + ω²U/g ≈ 3.6 rad/s, a 1.7 s period, sampled ~35 times. Per step: the
 current advances (Gauss-Markov), the state is integrated by classical RK4 with the
-actuator positions held, then the servos move towards the command. No rclpy here: the plant node and the headless runner drive the same object.
+actuator positions held, then the servos move towards the command. No rclpy here: the
+plant node and the headless runner drive the same object.
 """
 
 from __future__ import annotations
