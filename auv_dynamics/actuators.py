@@ -17,25 +17,34 @@ from auv_dynamics.vehicle import ActuatorSpec
 class ActuatorBank:
     """Positions of all actuators of one vehicle, in the vehicle's joint order."""
 
-    __slots__ = ('_alpha', '_max', '_max_step', 'positions')
+    __slots__ = ('_gain', '_joints', '_max', 'positions')
 
     def __init__(self, specs: Sequence[ActuatorSpec], dt: float) -> None:
-        self._alpha = [math.exp(-dt / s.time_constant) for s in specs]
+        self._gain = [1.0 - math.exp(-dt / s.time_constant) for s in specs]
         self._max = [s.hard_limits.amplitude for s in specs]
-        self._max_step = [s.hard_limits.rate * dt for s in specs]
+        self._joints = list(zip(self._gain, self._max, [s.hard_limits.rate * dt for s in specs], strict=True))
         self.positions: list[float] = [0.0] * len(specs)
 
     def reset(self, positions: Sequence[float]) -> None:
         """Set positions, clipped to the hard amplitude limits."""
         self.positions = [max(-lim, min(lim, x)) for x, lim in zip(positions, self._max, strict=True)]
 
-    def step(self, command: Sequence[float]) -> None:
-        """Advance one integration step towards ``command``."""
-        out = self.positions
-        for i, (c, x, a, lim, dmax) in enumerate(
-            zip(command, out, self._alpha, self._max, self._max_step, strict=True)
-        ):
-            c = max(-lim, min(lim, c))
-            dx = (c - x) * (1.0 - a)
-            dx = max(-dmax, min(dmax, dx))
-            out[i] = max(-lim, min(lim, x + dx))
+    def clip(self, command: Sequence[float]) -> list[float]:
+        """``command`` clipped to the hard amplitude limits (hold it over several ``step`` calls)."""
+        return [max(-lim, min(lim, c)) for c, lim in zip(command, self._max, strict=True)]
+
+    def step(self, target: Sequence[float]) -> None:
+        """Advance one integration step towards ``target``, a command already ``clip``-ped.
+
+        With |target| and |x| within the amplitude limit, x + Δx lies between them, so only
+        the rate needs clipping here.
+        """
+        out = []
+        for c, x, (gain, _, dmax) in zip(target, self.positions, self._joints, strict=True):
+            dx = (c - x) * gain
+            if dx > dmax:
+                dx = dmax
+            elif dx < -dmax:
+                dx = -dmax
+            out.append(x + dx)
+        self.positions = out

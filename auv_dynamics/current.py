@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-_NOISE_BLOCK = 4096
+from auv_dynamics.noise import GaussianStream
 
 
 @dataclass(frozen=True)
@@ -41,20 +41,18 @@ class CurrentParams:
 
 
 class Current:
-    """A current whose state advances once per integration step."""
+    """A current whose state advances in steps of ``dt`` (the plant's control period)."""
 
-    __slots__ = ('_a', '_block', '_gain_angle', '_gain_speed', '_i', '_rng', 'alpha', 'beta',
-                 'params', 'speed', 'velocity_ned')
+    __slots__ = ('_a', '_gain_angle', '_gain_speed', '_noise', 'alpha', 'beta', 'params', 'speed',
+                 'velocity_ned')
 
     def __init__(self, params: CurrentParams, dt: float, rng: np.random.Generator) -> None:
         self.params = params
-        self._rng = rng
+        self._noise = GaussianStream(rng)
         self._a = math.exp(-dt / params.time_constant)
         root = math.sqrt(1.0 - self._a * self._a)
         self._gain_speed = params.speed_sigma * root
         self._gain_angle = params.angle_sigma * root
-        self._block = np.empty((0, 3))
-        self._i = 0
         self.speed, self.alpha, self.beta = params.speed, params.alpha, params.beta
         self.velocity_ned: tuple[float, float, float] = self._velocity()
 
@@ -71,14 +69,10 @@ class Current:
         p = self.params
         if not p.random:
             return
-        if self._i == len(self._block):
-            self._block = self._rng.standard_normal((_NOISE_BLOCK, 3))
-            self._i = 0
-        n0, n1, n2 = self._block[self._i]
-        self._i += 1
+        n0, n1, n2 = self._noise.take(3)
         a = self._a
-        speed = p.speed + a * (self.speed - p.speed) + self._gain_speed * float(n0)
+        speed = p.speed + a * (self.speed - p.speed) + self._gain_speed * n0
         self.speed = min(p.speed_max, max(p.speed_min, speed))
-        self.alpha = p.alpha + a * (self.alpha - p.alpha) + self._gain_angle * float(n1)
-        self.beta = p.beta + a * (self.beta - p.beta) + self._gain_angle * float(n2)
+        self.alpha = p.alpha + a * (self.alpha - p.alpha) + self._gain_angle * n1
+        self.beta = p.beta + a * (self.beta - p.beta) + self._gain_angle * n2
         self.velocity_ned = self._velocity()

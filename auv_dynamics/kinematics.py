@@ -10,20 +10,19 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
+Vector3 = tuple[float, float, float]
+Matrix3 = tuple[Vector3, Vector3, Vector3]
 
 
-def rotation_matrix(phi: float, theta: float, psi: float) -> np.ndarray:
-    """R_b^n(Θ): body FRD → world NED rotation, Fossen (2021) eq. (2.18)."""
+def rotation_matrix(phi: float, theta: float, psi: float) -> Matrix3:
+    """R_b^n(Θ): body FRD → world NED rotation, Fossen (2021) eq. (2.18), as rows."""
     cphi, sphi = math.cos(phi), math.sin(phi)
     cth, sth = math.cos(theta), math.sin(theta)
     cpsi, spsi = math.cos(psi), math.sin(psi)
-    return np.array(
-        [
-            [cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth],
-            [spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi],
-            [-sth, cth * sphi, cth * cphi],
-        ]
+    return (
+        (cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth),
+        (spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi),
+        (-sth, cth * sphi, cth * cphi),
     )
 
 

@@ -1,7 +1,7 @@
 """Registry of vehicle model classes: the "model class" half of a vehicle.
 
 A model module exposes ``ACTUATORS`` (joint order), ``REQUIRED_DATA`` (sections and keys it
-reads from the vehicle YAML) and ``make_derivatives(params)``. New vehicles register here.
+reads from the vehicle YAML) and ``make_dynamics(params)``. New vehicles register here.
 """
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from auv_dynamics import nps_auv2
-from auv_dynamics.nps_auv2 import Derivatives
+from auv_dynamics.dynamics import Dynamics
 from auv_dynamics.vehicle import VehicleParams
 
 
@@ -21,7 +21,7 @@ class ModelClass:
     name: str
     actuators: tuple[str, ...]
     required_data: Mapping[str, tuple[str, ...]]
-    make_derivatives: Callable[[VehicleParams], Derivatives]
+    make_dynamics: Callable[[VehicleParams], Dynamics]
 
 
 MODELS: dict[str, ModelClass] = {
@@ -29,6 +29,6 @@ MODELS: dict[str, ModelClass] = {
         name='nps_auv2',
         actuators=nps_auv2.ACTUATORS,
         required_data=nps_auv2.REQUIRED_DATA,
-        make_derivatives=nps_auv2.make_derivatives,
+        make_dynamics=nps_auv2.make_dynamics,
     ),
 }

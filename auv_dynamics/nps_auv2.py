@@ -13,7 +13,8 @@ constant, and f gathers:
   side (written out per axis below; Healey & Lienard eqs. (1a)-(1f));
 * the hydrodynamic derivatives of Healey & Lienard's Table (prime-scaled by ½ρL^k);
 * cross-flow drag by strip theory over the hull, Healey & Lienard eq. (2), with
-  block-shaped sections and 5-point Gauss-Legendre quadrature along the body;
+  block-shaped sections and Gauss-Legendre quadrature along the body (3 stations by default:
+  steady turns and pitch responses agree with 40 stations to 1e-4, see the tests);
 * restoring forces g(η), Fossen eq. (4.6);
 * control surfaces and the Healey & Lienard propeller model: η_p = k_η n / u,
   X_prop = ½ρL² C_d0 ((k_η n)|k_η n| - u|u|) (so the steady surge speed is u = k_η n),
@@ -24,17 +25,20 @@ Deviations, all documented: the propeller drag uses u|u| instead of u² so that 
 hull is damped in both directions, and ε is evaluated with |u| ≥ 0.1 m/s to keep it
 finite at rest. The bow-plane pair is one joint (δ_bp = δ_bs = δ_b).
 
-The right-hand side is plain scalar Python with every constant folded at construction:
-for a 12-state system this is several times faster than numpy on 6-vectors.
+The right-hand side is plain scalar Python with every constant folded at construction
+(``auv_dynamics.dynamics``): the rigid-body, inertia-product and hydrodynamic terms that
+multiply the same velocity product are merged into one coefficient, and every term that
+involves only the actuator positions is folded once per integration step in ``forcing``.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
+from auv_dynamics.dynamics import Dynamics, Forcing
 from auv_dynamics.vehicle import VehicleParams
 
 #: Non-dimensional derivatives the model needs from the vehicle data's ``hydrodynamics``.
@@ -57,13 +61,7 @@ REQUIRED_DATA: dict[str, tuple[str, ...]] = {
     'propulsion': PROPULSION_KEYS,
 }
 
-_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(5)
 _EPS_U_MIN = 0.1  # m/s, floor on |u| inside the thrust-loading factor ε
-
-Derivatives = Callable[
-    [Sequence[float], Sequence[float], Sequence[float], Sequence[float]], list[float]
-]
-
 
 def mass_matrix(params: VehicleParams) -> np.ndarray:
     """M = M_RB + M_A about the body origin, Fossen (2021) eqs. (3.44), (6.77).
@@ -92,13 +90,12 @@ def mass_matrix(params: VehicleParams) -> np.ndarray:
     return m_rb + m_a
 
 
-def make_derivatives(params: VehicleParams) -> Derivatives:
-    """Build the state-derivative function for ``params``.
+def make_dynamics(params: VehicleParams, cross_flow_stations: int = 3) -> Dynamics:
+    """Build ẋ for ``params``, integrating the cross-flow drag over ``cross_flow_stations``.
 
-    The returned ``f(x, delta, current_ned, tau_ext)`` takes the 12-state
-    x = [u v w p q r  N E D φ θ ψ] (ν absolute, FRD; η in NED), the actuator positions
-    delta = [δ_r δ_s δ_b n] (rad, rad, rad, rad/s), the water velocity in NED (m/s) and
-    an external generalised force τ_ext (N, N·m, body), and returns ẋ.
+    The state is x = [u v w p q r  N E D φ θ ψ] (ν absolute, FRD; η in NED), the actuator
+    positions δ = [δ_r δ_s δ_b n] (rad, rad, rad, rad/s), the water velocity is NED (m/s)
+    and τ_ext is a generalised force on the body (N, N·m).
     """
     rb = params.rigid_body
     h = params.data['hydrodynamics']
@@ -111,69 +108,98 @@ def make_derivatives(params: VehicleParams) -> Derivatives:
     W, B = rb.weight, rb.buoyancy
     r2, r3, r4, r5 = (0.5 * rho * L**k for k in (2, 3, 4, 5))
     minv = np.linalg.inv(mass_matrix(params))
-    mi = [[float(v) for v in row] for row in minv]
     (m00, m01, m02, m03, m04, m05), (m10, m11, m12, m13, m14, m15), \
         (m20, m21, m22, m23, m24, m25), (m30, m31, m32, m33, m34, m35), \
-        (m40, m41, m42, m43, m44, m45), (m50, m51, m52, m53, m54, m55) = mi
+        (m40, m41, m42, m43, m44, m45), (m50, m51, m52, m53, m54, m55) = minv.tolist()
 
-    # Dimensional coefficients: X-equation
-    x_vv, x_ww = r2 * h['Xvv'], r2 * h['Xww']
-    x_vr, x_wq, x_vp = r3 * h['Xvr'], r3 * h['Xwq'], r3 * h['Xvp']
-    x_qq, x_rr, x_pr, x_pp = r4 * h['Xqq'], r4 * h['Xrr'], r4 * h['Xpr'], r4 * h['Xpp']
-    x_rdr, x_qds, x_qdb = r3 * h['Xrdr'], r3 * h['Xqds'], 2.0 * r3 * h['Xqdb2']
-    x_vdr, x_wds, x_wdb = r2 * h['Xvdr'], r2 * h['Xwds'], 2.0 * r2 * h['Xwdb2']
-    x_dsds, x_drdr = r2 * h['Xdsds'], r2 * h['Xdrdr']
-    x_qdsn, x_wdsn, x_dsdsn = r3 * h['Xqdsn'], r2 * h['Xwdsn'], r2 * h['Xdsdsn']
+    def c(key: str, scale: float) -> float:
+        return scale * h[key]
+
+    # Each force is Σ coefficient × velocity product (Healey & Lienard eqs. (1a)-(1f)), with
+    # the rigid-body Coriolis terms of Fossen eq. (3.59) merged into the same coefficients.
+    # Products: uv = u_r v_r, ... (u_r, v_r, w_r relative to the water; p, q, r absolute).
+    # X
+    x_vr, x_wq = c('Xvr', r3) + m, c('Xwq', r3) - m
+    x_vv, x_ww, x_vp = c('Xvv', r2), c('Xww', r2), c('Xvp', r3)
+    x_qq, x_rr = c('Xqq', r4) + m * xg, c('Xrr', r4) + m * xg
+    x_pq, x_pr, x_pp = -m * yg, c('Xpr', r4) - m * zg, c('Xpp', r4)
+    x_prop = r2 * pr['cd0']
     # Y
-    y_v, y_vw = r2 * h['Yv'], r2 * h['Yvw']
-    y_p, y_r, y_vq, y_wp, y_wr = (r3 * h[k] for k in ('Yp', 'Yr', 'Yvq', 'Ywp', 'Ywr'))
-    y_pq, y_qr = r4 * h['Ypq'], r4 * h['Yqr']
-    y_dr = r2 * h['Ydr']
+    y_ur, y_wp = c('Yr', r3) - m, c('Ywp', r3) + m
+    y_uv, y_vw, y_up, y_vq, y_wr = c('Yv', r2), c('Yvw', r2), c('Yp', r3), c('Yvq', r3), c('Ywr', r3)
+    y_pq, y_qr = c('Ypq', r4) - m * xg, c('Yqr', r4) - m * zg
+    y_pp = y_rr = m * yg
     # Z
-    z_w, z_vv = r2 * h['Zw'], r2 * h['Zvv']
-    z_q, z_vp, z_vr = r3 * h['Zq'], r3 * h['Zvp'], r3 * h['Zvr']
-    z_pp, z_pr, z_rr = r4 * h['Zpp'], r4 * h['Zpr'], r4 * h['Zrr']
-    z_ds, z_db = r2 * h['Zds'], 2.0 * r2 * h['Zdb2']
-    z_qn, z_wn, z_dsn = r3 * h['Zqn'], r2 * h['Zwn'], r2 * h['Zdsn']
-    # K
-    k_v, k_vw = r3 * h['Kv'], r3 * h['Kvw']
-    k_p, k_r, k_vq, k_wp, k_wr = (r4 * h[k] for k in ('Kp', 'Kr', 'Kvq', 'Kwp', 'Kwr'))
-    k_pq, k_qr = r5 * h['Kpq'], r5 * h['Kqr']
-    k_pn, k_prop, k_db = r4 * h['Kpn'], r3 * h['Kprop'], 2.0 * r3 * h['Kdb2']
+    z_uq, z_vp = c('Zq', r3) + m, c('Zvp', r3) - m
+    z_uw, z_vv, z_vr = c('Zw', r2), c('Zvv', r2), c('Zvr', r3)
+    z_pp, z_qq = c('Zpp', r4) + m * zg, m * zg
+    z_pr, z_qr, z_rr = c('Zpr', r4) - m * xg, -m * yg, c('Zrr', r4)
+    z_qn, z_wn = c('Zqn', r3), c('Zwn', r2)
+    # K (inertia products from Fossen eq. (3.59))
+    k_uv, k_vw, k_up, k_vq = c('Kv', r3), c('Kvw', r3), c('Kp', r4), c('Kvq', r4)
+    k_ur, k_wp, k_wr = c('Kr', r4) + m * zg, c('Kwp', r4) - m * zg, c('Kwr', r4)
+    k_uq, k_vp = m * yg, -m * yg
+    k_pq, k_qr = c('Kpq', r5) + ixz, c('Kqr', r5) + iyy - izz
+    k_pr, k_rr, k_qq = -ixy, -iyz, iyz
+    k_pn, k_prop = c('Kpn', r4), c('Kprop', r3)
     # M
-    mm_uw, mm_vv = r3 * h['Muw'], r3 * h['Mvv']
-    mm_uq, mm_vp, mm_vr = r4 * h['Muq'], r4 * h['Mvp'], r4 * h['Mvr']
-    mm_pp, mm_pr, mm_rr = r5 * h['Mpp'], r5 * h['Mpr'], r5 * h['Mrr']
-    mm_ds, mm_db = r3 * h['Mds'], 2.0 * r3 * h['Mdb2']
-    mm_qn, mm_wn, mm_dsn = r4 * h['Mqn'], r3 * h['Mwn'], r3 * h['Mdsn']
+    mm_uw, mm_vv, mm_vp = c('Muw', r3), c('Mvv', r3), c('Mvp', r4) + m * xg
+    mm_uq, mm_vr, mm_wq = c('Muq', r4) - m * xg, c('Mvr', r4) + m * zg, -m * zg
+    mm_pp, mm_rr = c('Mpp', r5) - ixz, c('Mrr', r5) + ixz
+    mm_pr, mm_qr, mm_pq = c('Mpr', r5) + izz - ixx, ixy, -iyz
+    mm_qn, mm_wn = c('Mqn', r4), c('Mwn', r3)
     # N
-    n_v, n_vw = r3 * h['Nv'], r3 * h['Nvw']
-    n_p, n_r, n_vq, n_wp, n_wr = (r4 * h[k] for k in ('Np', 'Nr', 'Nvq', 'Nwp', 'Nwr'))
-    n_pq, n_qr = r5 * h['Npq'], r5 * h['Nqr']
-    n_dr, n_prop = r3 * h['Ndr'], r3 * h['Nprop']
+    n_uv, n_vw, n_up, n_vq = c('Nv', r3), c('Nvw', r3), c('Np', r4), c('Nvq', r4)
+    n_ur, n_wp, n_wr = c('Nr', r4) - m * xg, c('Nwp', r4) + m * xg, c('Nwr', r4)
+    n_wq, n_vr = m * yg, -m * yg
+    n_pq, n_qr = c('Npq', r5) + ixx - iyy, c('Nqr', r5) - ixz
+    n_pp, n_qq, n_pr = ixy, -ixy, iyz
+    n_prop = r3 * h['Nprop']
+    # Control-surface coefficients, folded with δ once per step in ``forcing``
+    x_rdr, x_qds, x_qdb = c('Xrdr', r3), c('Xqds', r3), 2.0 * c('Xqdb2', r3)
+    x_vdr, x_wds, x_wdb = c('Xvdr', r2), c('Xwds', r2), 2.0 * c('Xwdb2', r2)
+    x_dsds, x_drdr = c('Xdsds', r2), c('Xdrdr', r2)
+    x_qdsn, x_wdsn, x_dsdsn = c('Xqdsn', r3), c('Xwdsn', r2), c('Xdsdsn', r2)
+    y_dr = c('Ydr', r2)
+    z_ds, z_db, z_dsn = c('Zds', r2), 2.0 * c('Zdb2', r2), c('Zdsn', r2)
+    k_db = 2.0 * c('Kdb2', r3)
+    mm_ds, mm_db, mm_dsn = c('Mds', r3), 2.0 * c('Mdb2', r3), c('Mdsn', r3)
+    n_dr = c('Ndr', r3)
     # Propulsion (Healey & Lienard 1993, eq. (3))
-    k_eta, x_prop = pr['k_eta'], r2 * pr['cd0']
+    k_eta = pr['k_eta']
     ct_k = pr['ct_scale'] * L * L / 2.0
     eps_den = math.sqrt(ct_k + 1.0) - 1.0
     # Cross-flow drag stations and weights (Healey & Lienard eq. (2))
-    stations = [float(s) * L / 2.0 for s in _GAUSS_NODES]
-    weights = [float(w) * L / 2.0 for w in _GAUSS_WEIGHTS]
     cf_y = 0.5 * rho * cf['cdy'] * cf['section_height']
     cf_z = 0.5 * rho * cf['cdz'] * cf['section_width']
-    cf_nodes = tuple(zip(stations, weights, strict=True))
+    nodes, node_weights = np.polynomial.legendre.leggauss(cross_flow_stations)
+    cf_nodes = tuple((s * L / 2.0, w * L / 2.0) for s, w in zip(nodes.tolist(), node_weights.tolist(), strict=True))
     # Restoring (Fossen eq. (4.6))
     wb = W - B
     xgw_xbb, ygw_ybb, zgw_zbb = xg * W - xb * B, yg * W - yb * B, zg * W - zb * B
     cos, sin, tan, sqrt, copysign = math.cos, math.sin, math.tan, math.sqrt, math.copysign
 
-    def derivatives(
-        x: Sequence[float],
-        delta: Sequence[float],
-        current_ned: Sequence[float],
-        tau_ext: Sequence[float],
-    ) -> list[float]:
-        u, v, w, p, q, r, _, _, _, phi, theta, psi = x
+    def forcing(delta: Sequence[float], current_ned: Sequence[float], tau_ext: Sequence[float]) -> Forcing:
         dr, ds, db, n = delta
+        kn = k_eta * n
+        return (
+            *current_ned, *tau_ext, kn, copysign(1.0, n),
+            # X: u r, u q, u v, u w, u², then the ε terms u q, u w, u²; thrust
+            x_rdr * dr, x_qds * ds + x_qdb * db, x_vdr * dr, x_wds * ds + x_wdb * db,
+            x_dsds * ds * ds + x_drdr * dr * dr,
+            x_qdsn * ds, x_wdsn * ds, x_dsdsn * ds * ds, x_prop * kn * abs(kn),
+            y_dr * dr,                                   # Y: u²
+            z_ds * ds + z_db * db, z_dsn * ds,           # Z: u², ε u²
+            k_prop + k_db * db,                          # K: u²
+            mm_ds * ds + mm_db * db, mm_dsn * ds,        # M: u², ε u²
+            n_prop + n_dr * dr,                          # N: u²
+        )
+
+    def rhs(x: Sequence[float], f: Forcing) -> tuple[float, ...]:
+        u, v, w, p, q, r, _, _, _, phi, theta, psi = x
+        (cn, ce, cd, t0, t1, t2, t3, t4, t5, kn, sign_n,
+         xa_ur, xa_uq, xa_uv, xa_uw, xa_uu, xe_uq, xe_uw, xe_uu, x_thrust,
+         ya_uu, za_uu, ze_uu, ka_uu, ma_uu, me_uu, na_uu) = f
         cphi, sphi = cos(phi), sin(phi)
         cth, sth = cos(theta), sin(theta)
         cpsi, spsi = cos(psi), sin(psi)
@@ -181,7 +207,6 @@ def make_derivatives(params: VehicleParams) -> Derivatives:
         r00, r01, r02 = cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth
         r10, r11, r12 = spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi
         r20, r21, r22 = -sth, cth * sphi, cth * cphi
-        cn, ce, cd = current_ned
         uc = r00 * cn + r10 * ce + r20 * cd
         vc = r01 * cn + r11 * ce + r21 * cd
         wc = r02 * cn + r12 * ce + r22 * cd
@@ -189,10 +214,8 @@ def make_derivatives(params: VehicleParams) -> Derivatives:
 
         # Thrust-loading factor ε (Healey & Lienard eq. (3))
         u_eps = ur if abs(ur) > _EPS_U_MIN else copysign(_EPS_U_MIN, ur)
-        eta = k_eta * n / u_eps
-        ct = ct_k * abs(eta) * eta
-        eps = -1.0 + copysign(1.0, n) * copysign(1.0, u_eps) * (sqrt(abs(ct) + 1.0) - 1.0) / eps_den
-        kn = k_eta * n
+        eta = kn / u_eps
+        eps = -1.0 + sign_n * copysign(1.0, u_eps) * (sqrt(ct_k * eta * eta + 1.0) - 1.0) / eps_den
 
         # Cross-flow drag integrals
         cy = cz = cm = cnn = 0.0
@@ -207,91 +230,80 @@ def make_derivatives(params: VehicleParams) -> Derivatives:
                 cm += drag * wl * xs
                 cnn -= drag * vl * xs
 
-        urur, urq, urw, urr, urp = ur * ur, ur * q, ur * wr, ur * r, ur * p
+        # one assignment each: a 6-name tuple assignment builds and unpacks a tuple
+        uu = ur * ur
+        uv = ur * vr
+        uw = ur * wr
+        up = ur * p
+        uq = ur * q
+        ur_ = ur * r
+        vv = vr * vr
+        ww = wr * wr
+        vw = vr * wr
+        vp = vr * p
+        vq = vr * q
+        vr_ = vr * r
+        wp = wr * p
+        wq = wr * q
+        wr_ = wr * r
+        pp = p * p
+        qq = q * q
+        rr = r * r
+        pq = p * q
+        pr_ = p * r
+        qr = q * r
+        restore_y, restore_z = wb * cth * sphi, wb * cth * cphi
         fx = (
-            m * (vr * r - wr * q + xg * (q * q + r * r) - yg * p * q - zg * p * r)
-            + x_vv * vr * vr + x_ww * wr * wr
-            + x_vr * vr * r + x_wq * wr * q + x_vp * vr * p
-            + x_qq * q * q + x_rr * r * r + x_pr * p * r + x_pp * p * p
-            + x_rdr * urr * dr + (x_qds * ds + x_qdb * db) * urq
-            + x_vdr * ur * vr * dr + (x_wds * ds + x_wdb * db) * urw
-            + (x_dsds * ds * ds + x_drdr * dr * dr) * urur
-            + (x_qdsn * urq * ds + x_wdsn * urw * ds + x_dsdsn * urur * ds * ds) * eps
-            + x_prop * (kn * abs(kn) - ur * abs(ur))
-            - wb * sth
+            x_vr * vr_ + x_wq * wq + x_vv * vv + x_ww * ww + x_vp * vp
+            + x_qq * qq + x_rr * rr + x_pq * pq + x_pr * pr_ + x_pp * pp
+            + xa_ur * ur_ + xa_uq * uq + xa_uv * uv + xa_uw * uw + xa_uu * uu
+            + (xe_uq * uq + xe_uw * uw + xe_uu * uu) * eps
+            + x_thrust - x_prop * ur * abs(ur) - wb * sth + t0
         )
         fy = (
-            -m * (urr - wr * p + xg * p * q - yg * (p * p + r * r) + zg * q * r)
-            + y_v * ur * vr + y_vw * vr * wr
-            + y_p * urp + y_r * urr + y_vq * vr * q + y_wp * wr * p + y_wr * wr * r
-            + y_pq * p * q + y_qr * q * r
-            + y_dr * urur * dr
-            + cy
-            + wb * cth * sphi
+            y_ur * ur_ + y_wp * wp + y_uv * uv + y_vw * vw + y_up * up + y_vq * vq + y_wr * wr_
+            + y_pq * pq + y_qr * qr + y_pp * pp + y_rr * rr
+            + ya_uu * uu + cy + restore_y + t1
         )
         fz = (
-            m * (urq - vr * p - xg * p * r - yg * q * r + zg * (p * p + q * q))
-            + z_w * urw + z_vv * vr * vr
-            + z_q * urq + z_vp * vr * p + z_vr * vr * r
-            + z_pp * p * p + z_pr * p * r + z_rr * r * r
-            + urur * (z_ds * ds + z_db * db)
-            + (z_qn * urq + z_wn * urw + z_dsn * urur * ds) * eps
-            + cz
-            + wb * cth * cphi
+            z_uq * uq + z_vp * vp + z_uw * uw + z_vv * vv + z_vr * vr_
+            + z_pp * pp + z_qq * qq + z_pr * pr_ + z_qr * qr + z_rr * rr
+            + za_uu * uu + (z_qn * uq + z_wn * uw + ze_uu * uu) * eps
+            + cz + restore_z + t2
         )
         fk = (
-            k_v * ur * vr + k_vw * vr * wr
-            + k_p * urp + k_r * urr + k_vq * vr * q + k_wp * wr * p + k_wr * wr * r
-            + k_pq * p * q + k_qr * q * r
-            + (iyy - izz) * q * r - ixy * p * r - (r * r - q * q) * iyz + ixz * p * q
-            - m * (yg * (vr * p - urq) - zg * (urr - wr * p))
-            + k_pn * urp * eps + k_prop * urur + k_db * urur * db
-            + ygw_ybb * cth * cphi - zgw_zbb * cth * sphi
+            k_uv * uv + k_vw * vw + k_up * up + k_vq * vq + k_ur * ur_ + k_wp * wp + k_wr * wr_
+            + k_uq * uq + k_vp * vp + k_pq * pq + k_qr * qr + k_pr * pr_ + k_rr * rr + k_qq * qq
+            + k_pn * up * eps + ka_uu * uu
+            + ygw_ybb * cth * cphi - zgw_zbb * cth * sphi + t3
         )
         fm = (
-            mm_uw * urw + mm_vv * vr * vr
-            + mm_uq * urq + mm_vp * vr * p + mm_vr * vr * r
-            + mm_pp * p * p + mm_pr * p * r + mm_rr * r * r
-            + (izz - ixx) * p * r + ixy * q * r - iyz * p * q - (p * p - r * r) * ixz
-            + m * (xg * (vr * p - urq) + zg * (vr * r - wr * q))
-            + (mm_qn * urq + mm_wn * urw + mm_dsn * urur * ds) * eps
-            + urur * (mm_ds * ds + mm_db * db)
-            + cm
-            - zgw_zbb * sth - xgw_xbb * cth * cphi
+            mm_uw * uw + mm_vv * vv + mm_vp * vp + mm_uq * uq + mm_vr * vr_ + mm_wq * wq
+            + mm_pp * pp + mm_rr * rr + mm_pr * pr_ + mm_qr * qr + mm_pq * pq
+            + (mm_qn * uq + mm_wn * uw + me_uu * uu) * eps + ma_uu * uu
+            + cm - zgw_zbb * sth - xgw_xbb * cth * cphi + t4
         )
         fn = (
-            n_v * ur * vr + n_vw * vr * wr
-            + n_p * urp + n_r * urr + n_vq * vr * q + n_wp * wr * p + n_wr * wr * r
-            + n_pq * p * q + n_qr * q * r
-            + (ixx - iyy) * p * q + (p * p - q * q) * ixy + iyz * p * r - ixz * q * r
-            - m * (xg * (urr - wr * p) - yg * (wr * q - vr * r))
-            + n_prop * urur + n_dr * urur * dr
-            + cnn
-            + xgw_xbb * cth * sphi + ygw_ybb * sth
+            n_uv * uv + n_vw * vw + n_up * up + n_vq * vq + n_ur * ur_ + n_wp * wp + n_wr * wr_
+            + n_wq * wq + n_vr * vr_ + n_pq * pq + n_qr * qr + n_pp * pp + n_qq * qq + n_pr * pr_
+            + na_uu * uu + cnn + xgw_xbb * cth * sphi + ygw_ybb * sth + t5
         )
-        t0, t1, t2, t3, t4, t5 = tau_ext
-        fx += t0
-        fy += t1
-        fz += t2
-        fk += t3
-        fm += t4
-        fn += t5
         # ν̇ = M⁻¹ f - ω × ν_c
-        du = m00 * fx + m01 * fy + m02 * fz + m03 * fk + m04 * fm + m05 * fn - (q * wc - r * vc)
-        dv = m10 * fx + m11 * fy + m12 * fz + m13 * fk + m14 * fm + m15 * fn - (r * uc - p * wc)
-        dw = m20 * fx + m21 * fy + m22 * fz + m23 * fk + m24 * fm + m25 * fn - (p * vc - q * uc)
-        dp = m30 * fx + m31 * fy + m32 * fz + m33 * fk + m34 * fm + m35 * fn
-        dq = m40 * fx + m41 * fy + m42 * fz + m43 * fk + m44 * fm + m45 * fn
-        drr = m50 * fx + m51 * fy + m52 * fz + m53 * fk + m54 * fm + m55 * fn
-        # η̇ = J(η) ν (Fossen eqs. (2.18), (2.41))
-        return [
-            du, dv, dw, dp, dq, drr,
+        tq = tan(theta)
+        return (
+            m00 * fx + m01 * fy + m02 * fz + m03 * fk + m04 * fm + m05 * fn - (q * wc - r * vc),
+            m10 * fx + m11 * fy + m12 * fz + m13 * fk + m14 * fm + m15 * fn - (r * uc - p * wc),
+            m20 * fx + m21 * fy + m22 * fz + m23 * fk + m24 * fm + m25 * fn - (p * vc - q * uc),
+            m30 * fx + m31 * fy + m32 * fz + m33 * fk + m34 * fm + m35 * fn,
+            m40 * fx + m41 * fy + m42 * fz + m43 * fk + m44 * fm + m45 * fn,
+            m50 * fx + m51 * fy + m52 * fz + m53 * fk + m54 * fm + m55 * fn,
+            # η̇ = J(η) ν (Fossen eqs. (2.18), (2.41))
             r00 * u + r01 * v + r02 * w,
             r10 * u + r11 * v + r12 * w,
             r20 * u + r21 * v + r22 * w,
-            p + (q * sphi + r * cphi) * tan(theta),
+            p + (q * sphi + r * cphi) * tq,
             q * cphi - r * sphi,
             (q * sphi + r * cphi) / cth,
-        ]
+        )
 
-    return derivatives
+    return Dynamics(forcing, rhs)

@@ -5,10 +5,11 @@ actuator servos, the current and the sea. ``advance(command, steps)`` holds the 
 (zero-order hold) over ``steps`` integration steps of ``dt``. The wave load τ_w is
 evaluated at the start of each ``advance`` call (the control period, 20 Hz by default) and
 held over it: the fastest sea-state-5 component (4 ω_p = 2.6 rad/s) met head-on at 1.5 m/s
-has ω_e = ω + ω²U/g ≈ 3.6 rad/s, a 1.7 s period, sampled ~35 times. Per step: the
-current advances (Gauss-Markov), the state is integrated by classical RK4 with the
-actuator positions held, then the servos move towards the command. No rclpy here: the
-plant node and the headless runner drive the same object.
+has ω_e = ω + ω²U/g ≈ 3.6 rad/s, a 1.7 s period, sampled ~35 times. The current is held
+over the call too and then advances (its Gauss-Markov time constant is minutes). Per step
+the state is integrated by classical RK4 with the actuator positions held, then the servos
+move towards the command. No rclpy here: the plant node and the headless runner drive the
+same object.
 """
 
 from __future__ import annotations
@@ -17,11 +18,9 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import numpy as np
-
 from auv_dynamics.actuators import ActuatorBank
 from auv_dynamics.current import Current
-from auv_dynamics.kinematics import rotation_matrix
+from auv_dynamics.kinematics import Matrix3, rotation_matrix
 from auv_dynamics.models import MODELS
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.waves import WaveField
@@ -55,7 +54,7 @@ class Plant:
         self.dt = dt
         self.current = current
         self.waves = waves
-        self._f = model.make_derivatives(vehicle)
+        self._dynamics = model.make_dynamics(vehicle)
         self.actuators = ActuatorBank(vehicle.actuators, dt)
         if initial.actuators:
             self.actuators.reset(initial.actuators)
@@ -73,7 +72,7 @@ class Plant:
         """Water velocity at the vehicle, NED, m/s."""
         return self.current.velocity_ned if self.current is not None else (0.0, 0.0, 0.0)
 
-    def rotation(self) -> np.ndarray:
+    def rotation(self) -> Matrix3:
         """R_b^n at the current attitude."""
         return rotation_matrix(self.x[9], self.x[10], self.x[11])
 
@@ -83,37 +82,33 @@ class Plant:
             return 0.0
         return self.waves.elevation(self.x[6], self.x[7], self.time)
 
-    def derivatives(self) -> list[float]:
+    def derivatives(self) -> tuple[float, ...]:
         """ẋ at the present state, actuator positions and environment."""
-        return self._f(self.x, self.actuators.positions, self.current_ned, self._tau)
+        return self._dynamics.derivatives(self.x, self.actuators.positions, self.current_ned, self._tau)
 
     def advance(self, command: Sequence[float], steps: int) -> None:
         """Hold ``command`` (vehicle joint order) for ``steps`` integration steps."""
-        f, h = self._f, self.dt
+        forcing, rhs = self._dynamics.forcing, self._dynamics.rhs
+        h = self.dt
         h2, h6 = h / 2.0, h / 6.0
-        current, bank = self.current, self.actuators
+        bank = self.actuators
+        x = self.x
         if self.waves is not None:
-            x = self.x
             self._tau = self.waves.loads((x[6], x[7], x[8]), self.rotation(), self.time)
-        tau = self._tau
+        tau, current = self._tau, self.current_ned
+        target = bank.clip(command)
         for _ in range(steps):
-            x = self.x
-            if current is not None:
-                current.step()
-                c = current.velocity_ned
-            else:
-                c = (0.0, 0.0, 0.0)
-            d = bank.positions
-            k1 = f(x, d, c, tau)
-            k2 = f([a + h2 * b for a, b in zip(x, k1)], d, c, tau)
-            k3 = f([a + h2 * b for a, b in zip(x, k2)], d, c, tau)
-            k4 = f([a + h * b for a, b in zip(x, k3)], d, c, tau)
-            self.x = [
-                a + h6 * (b1 + 2.0 * (b2 + b3) + b4)
-                for a, b1, b2, b3, b4 in zip(x, k1, k2, k3, k4)
-            ]
-            bank.step(command)
-            self.step_count += 1
-        if not all(map(math.isfinite, self.x)):
-            msg = f'plant state diverged at t = {self.time:.3f} s: {self.x}'
+            f = forcing(bank.positions, current, tau)
+            k1 = rhs(x, f)
+            k2 = rhs([a + h2 * b for a, b in zip(x, k1)], f)
+            k3 = rhs([a + h2 * b for a, b in zip(x, k2)], f)
+            k4 = rhs([a + h * b for a, b in zip(x, k3)], f)
+            x = [a + h6 * (b1 + 2.0 * (b2 + b3) + b4) for a, b1, b2, b3, b4 in zip(x, k1, k2, k3, k4)]
+            bank.step(target)
+        self.x = x
+        self.step_count += steps
+        if self.current is not None:
+            self.current.step()
+        if not all(map(math.isfinite, x)):
+            msg = f'plant state diverged at t = {self.time:.3f} s: {x}'
             raise FloatingPointError(msg)

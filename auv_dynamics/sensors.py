@@ -11,9 +11,13 @@ frames (NED/FRD); ``auv_msgs_py.frames`` converts them for the messages.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+from auv_dynamics.kinematics import Matrix3
+from auv_dynamics.noise import GaussianStream
 
 ATMOSPHERE_PA = 101325.0
 
@@ -57,9 +61,9 @@ class DepthReading:
     pressure: float
 
 
-def _noisy(rng: np.random.Generator, values: tuple[float, ...], noise: NoiseParams) -> tuple[float, ...]:
-    draws = rng.standard_normal(len(values))
-    return tuple(v + noise.bias + noise.sigma * float(n) for v, n in zip(values, draws, strict=True))
+def _noisy(stream: GaussianStream, values: tuple[float, ...], noise: NoiseParams) -> tuple[float, ...]:
+    draws = stream.take(len(values))
+    return tuple(v + noise.bias + noise.sigma * n for v, n in zip(values, draws, strict=True))
 
 
 class SensorSuite:
@@ -67,28 +71,28 @@ class SensorSuite:
 
     def __init__(self, params: SensorParams, rngs: tuple[np.random.Generator, ...], rho: float, g: float) -> None:
         self.params = params
-        self._imu_rng, self._dvl_rng, self._depth_rng = rngs
+        self._imu_noise, self._dvl_noise, self._depth_noise = (GaussianStream(rng) for rng in rngs)
         self._rho_g = rho * g
         self._g = g
 
-    def imu(self, x: list[float], nu_dot: list[float], rot: np.ndarray) -> ImuReading:
+    def imu(self, x: Sequence[float], nu_dot: Sequence[float], rot: Matrix3) -> ImuReading:
         """Sample the IMU at state x with body acceleration ν̇ and rotation R_b^n."""
         u, v, w, p, q, r = x[0:6]
-        ax = nu_dot[0] + q * w - r * v - rot[2, 0] * self._g
-        ay = nu_dot[1] + r * u - p * w - rot[2, 1] * self._g
-        az = nu_dot[2] + p * v - q * u - rot[2, 2] * self._g
+        ax = nu_dot[0] + q * w - r * v - rot[2][0] * self._g
+        ay = nu_dot[1] + r * u - p * w - rot[2][1] * self._g
+        az = nu_dot[2] + p * v - q * u - rot[2][2] * self._g
         pp = self.params
         return ImuReading(
-            attitude=_noisy(self._imu_rng, (x[9], x[10], x[11]), pp.attitude),
-            rates=_noisy(self._imu_rng, (p, q, r), pp.gyro),
-            specific_force=_noisy(self._imu_rng, (ax, ay, az), pp.accel),
+            attitude=_noisy(self._imu_noise, (x[9], x[10], x[11]), pp.attitude),
+            rates=_noisy(self._imu_noise, (p, q, r), pp.gyro),
+            specific_force=_noisy(self._imu_noise, (ax, ay, az), pp.accel),
         )
 
-    def dvl(self, x: list[float]) -> DvlReading:
+    def dvl(self, x: Sequence[float]) -> DvlReading:
         """Sample the DVL (velocity over ground, body frame)."""
-        return DvlReading(velocity=_noisy(self._dvl_rng, (x[0], x[1], x[2]), self.params.dvl))
+        return DvlReading(velocity=_noisy(self._dvl_noise, (x[0], x[1], x[2]), self.params.dvl))
 
-    def depth(self, x: list[float]) -> DepthReading:
+    def depth(self, x: Sequence[float]) -> DepthReading:
         """Sample the pressure sensor."""
         pressure = ATMOSPHERE_PA + self._rho_g * x[8]
-        return DepthReading(pressure=_noisy(self._depth_rng, (pressure,), self.params.pressure)[0])
+        return DepthReading(pressure=_noisy(self._depth_noise, (pressure,), self.params.pressure)[0])

@@ -25,6 +25,7 @@ decay as e^{-kd}: deep enough, the waves vanish.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -78,11 +79,11 @@ class WaveField:
         self._cb, self._sb = math.cos(params.direction), math.sin(params.direction)
         self._w2a = omega**2 * self.amplitude
         nodes, weights = np.polynomial.legendre.leggauss(5)
-        self._xs = nodes * hull_length / 2.0
         area = displaced_volume / hull_length
         w = weights * hull_length / 2.0
-        self._perp = rho * area * (1.0 + params.ca_transverse) * w
-        self._axial = rho * area * (1.0 + params.ca_axial) * w
+        self._xs_list = (nodes * hull_length / 2.0).tolist()
+        self._perp_list = (rho * area * (1.0 + params.ca_transverse) * w).tolist()
+        self._axial_list = (rho * area * (1.0 + params.ca_axial) * w).tolist()
 
     @property
     def m0(self) -> float:
@@ -94,19 +95,29 @@ class WaveField:
         theta = self.k * (north * self._cb + east * self._sb) - self.omega * t + self.phase
         return float(np.dot(self.amplitude, np.cos(theta)))
 
-    def loads(self, pos_ned: tuple[float, float, float], rot: np.ndarray, t: float) -> list[float]:
-        """Generalised wave force τ_w (body, about the origin) on the hull at pose (pos, R)."""
-        xs = self._xs
-        n_s = pos_ned[0] + rot[0, 0] * xs
-        e_s = pos_ned[1] + rot[1, 0] * xs
-        d_s = np.maximum(pos_ned[2] + rot[2, 0] * xs, 0.0)
-        theta = np.outer(n_s * self._cb + e_s * self._sb, self.k) - self.omega * t + self.phase
-        decay = np.exp(-np.outer(d_s, self.k)) * self._w2a
-        a_h = np.sum(decay * np.sin(theta), axis=1)
-        a_d = np.sum(decay * np.cos(theta), axis=1)
-        a_ned = np.stack((a_h * self._cb, a_h * self._sb, a_d))
-        a_b = rot.T @ a_ned
-        fx = float(self._axial @ a_b[0])
-        fy = self._perp * a_b[1]
-        fz = self._perp * a_b[2]
-        return [fx, float(fy.sum()), float(fz.sum()), 0.0, float(-(xs @ fz)), float(xs @ fy)]
+    def loads(self, pos_ned: Sequence[float], rot: Sequence[Sequence[float]], t: float) -> list[float]:
+        """Generalised wave force τ_w (body, about the origin) on the hull at pose (pos, R_b^n).
+
+        The kinematics at all stations come from one complex matrix-vector product: with
+        z_s = -d_s + i s_s (depth and distance along β_w of station s),
+        Σ_i ω_i² A_i e^{-k_i d_s} e^{iθ_i} = Σ_i e^{k_i z_s} c_i,  c_i = ω_i² A_i e^{i(φ_i - ω_i t)},
+        whose real part is a_down and imaginary part a_h.
+        """
+        north, east, down = pos_ned
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot
+        cb, sb = self._cb, self._sb
+        along, slope = north * cb + east * sb, r00 * cb + r10 * sb
+        z = np.array([complex(-max(down + r20 * x, 0.0), along + slope * x) for x in self._xs_list])
+        c = self._w2a * np.exp(1j * (self.phase - self.omega * t))
+        acc = (np.exp(np.multiply.outer(z, self.k)) @ c).tolist()
+        fx = fy = fz = mm = nn = 0.0
+        for x, a, axial, perp in zip(self._xs_list, acc, self._axial_list, self._perp_list, strict=True):
+            an, ae, ad = a.imag * cb, a.imag * sb, a.real
+            fx += axial * (r00 * an + r10 * ae + r20 * ad)
+            dy = perp * (r01 * an + r11 * ae + r21 * ad)
+            dz = perp * (r02 * an + r12 * ae + r22 * ad)
+            fy += dy
+            fz += dz
+            mm -= x * dz
+            nn += x * dy
+        return [fx, fy, fz, 0.0, mm, nn]

@@ -51,7 +51,7 @@ class World:
         self.config = config
         streams = [np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(5)]
         body = config.vehicle.rigid_body
-        current = Current(config.current, config.dt, streams[0]) if config.current else None
+        current = Current(config.current, config.control_period, streams[0]) if config.current else None
         waves = (
             WaveField(config.waves, streams[1], body.length, body.displaced_volume, body.rho)
             if config.waves

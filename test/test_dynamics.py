@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import gc
 import math
+import sys
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from auv_dynamics.current import CurrentParams
-from auv_dynamics.nps_auv2 import mass_matrix
+from auv_dynamics.nps_auv2 import make_dynamics, mass_matrix
 from auv_dynamics.plant import InitialState, Plant
 from auv_dynamics.world import World
 from auv_sim.headless import world_config
@@ -123,3 +125,40 @@ def test_same_seed_same_trajectory_different_seed_differs() -> None:
 
     assert run(4) == run(4)
     assert run(4) != run(5)
+
+
+def _steady_turn(vehicle, stations: int, rudder_deg: float = 30.0, n: float = 125.0) -> tuple[float, float, float]:
+    dyn = make_dynamics(vehicle, stations)
+    x = [0.012 * n, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 30.0, 0.0, 0.0, 0.0]
+    delta, h = (math.radians(rudder_deg), 0.0, 0.0, n), 0.01
+    for _ in range(30000):  # explicit Euler is enough to reach the same fixed point
+        x = [a + h * b for a, b in zip(x, dyn.derivatives(x, delta, (0.0, 0.0, 0.0), (0.0,) * 6), strict=True)]
+    return x[0], x[1], x[5]
+
+
+def test_three_cross_flow_stations_suffice_for_steady_turns() -> None:
+    """The default 3-point quadrature of the cross-flow integral (Healey & Lienard eq. (2))
+    matches 24 points in a hard turn, where the cross-flow drag itself is a ~15 % effect."""
+    coarse, fine = _steady_turn(VEHICLE, 3), _steady_turn(VEHICLE, 24)
+    assert coarse == pytest.approx(fine, rel=1e-4)
+    no_drag = replace(VEHICLE, data={**VEHICLE.data, 'cross_flow': {**VEHICLE.data['cross_flow'], 'cdy': 0.0,
+                                                                     'cdz': 0.0}})
+    _, _, r_free = _steady_turn(no_drag, 3)
+    assert abs(r_free) > 1.05 * abs(fine[2])
+
+
+def test_world_memory_is_flat_over_a_long_run() -> None:
+    """No per-step growth in plant, environment or sensors: 6000 more control steps (5 min
+    of sim time in waves and a random current) leave the count of live allocations as it was.
+    A leak of one object per step would add 6000 blocks."""
+    world = World(world_config(load_scenario('turning_circle', sea='current+waves')))
+
+    def blocks_after(steps: int) -> int:
+        for _ in range(steps):
+            world.sample_sensors()
+            world.step((0.1, 0.0, 0.0, 125.0))
+        gc.collect()
+        return sys.getallocatedblocks()
+
+    before = blocks_after(500)
+    assert abs(blocks_after(6000) - before) < 200

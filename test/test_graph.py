@@ -74,6 +74,22 @@ def test_same_seed_twice_identical_truth(short_scenario, tmp_path: Path) -> None
     np.testing.assert_array_equal(runs[0], runs[1])
 
 
+def test_realtime_mode_paces_to_the_wall_clock(short_scenario, tmp_path: Path) -> None:
+    """Realtime: the plant steps on a wall-clock timer with the latest command held. It can
+    never run ahead of the wall clock, and with a constant command it follows headless."""
+    path = short_scenario('turning_circle', 3.0)
+    scenario = load_scenario(str(path))
+    bag = tmp_path / 'bag'
+    result = run_in_process(scenario, RunOptions(str(path), None, None, 'realtime', bag, True, quiet=True))
+    assert result.ok, result.reason
+    assert result.plant['mode'] == 'realtime' and result.plant['rejected'] == '0'
+    # wall seconds the plant spent stepping 3 s of sim time: 60 ticks of 50 ms, the first at once
+    assert float(result.plant['wall_time']) >= 3.0 - 0.05
+    graph = _bag_truth(bag)
+    np.testing.assert_allclose(graph[:, 0], np.arange(61) * 0.05, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(graph[:, 1:], _headless_truth(scenario)[:, 1:], rtol=0, atol=1e-9)
+
+
 def test_nodes_on_own_executor_answer_lockstep(short_scenario) -> None:
     """Plant, open_loop and limiter in one Context; a probe spins until 2 s of truth arrived."""
     path = short_scenario('turning_circle', 2.0, nodes=['plant', 'open_loop', 'limiter'])

@@ -62,6 +62,7 @@ class PlantNode(ScenarioNode):
         self._period_ns = round(sc.timing.control_period * 1e9)
         self._watchdog = None
         self._cause = ''
+        self._started_ns = 0
         self._publish_status()
 
     # --- start-up -------------------------------------------------------------------------
@@ -76,6 +77,7 @@ class PlantNode(ScenarioNode):
         if self.state != 'waiting' or self._waiting_for or not self.ready:
             return
         self.state = 'running'
+        self._started_ns = self.steady.now().nanoseconds
         self.get_logger().info(f'all nodes up; stepping in {self.scenario.mode} mode')
         self._publish_status()
         if self.scenario.mode == 'lockstep':
@@ -163,8 +165,10 @@ class PlantNode(ScenarioNode):
             f'{self.timeouts} timed out, {self.rejected} rejected commands')
 
     def _publish_status(self, reason: str = '') -> None:
+        wall = (self.steady.now().nanoseconds - self._started_ns) * 1e-9 if self._started_ns else 0.0
         self._pub[tp.PLANT_STATUS.name].publish(mm.status('plant', self.state, reason, {
-            'steps': self.world.k, 'sim_time': f'{self.world.time:.3f}', 'timeouts': self.timeouts,
+            'steps': self.world.k, 'sim_time': f'{self.world.time:.3f}', 'wall_time': f'{wall:.3f}',
+            'timeouts': self.timeouts,
             'rejected': self.rejected, 'stale': self.stale, 'mode': self.scenario.mode,
             'cause': self._cause,
         }))
