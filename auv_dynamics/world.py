@@ -44,6 +44,13 @@ class SensorSample:
     depth: DepthReading | None
 
 
+def sensor_every(sensors: SensorParams, control_period: float) -> tuple[int, int, int]:
+    """Control steps between samples of the IMU, DVL and depth sensor (sampled when k % n == 0)."""
+    imu, dvl, depth = (max(1, round(1.0 / (rate * control_period)))
+                       for rate in (sensors.imu_rate, sensors.dvl_rate, sensors.depth_rate))
+    return imu, dvl, depth
+
+
 class World:
     """Plant + environment + sensors."""
 
@@ -60,11 +67,7 @@ class World:
         self.plant = Plant(config.vehicle, config.dt, config.initial, current, waves)
         self.sensors = SensorSuite(config.sensors, tuple(streams[2:5]), body.rho, body.g)
         self.substeps = round(config.control_period / config.dt)
-        sp = config.sensors
-        self._every = tuple(
-            max(1, round(1.0 / (rate * config.control_period)))
-            for rate in (sp.imu_rate, sp.dvl_rate, sp.depth_rate)
-        )
+        self._every = sensor_every(config.sensors, config.control_period)
         self.k = 0
 
     @property

@@ -85,3 +85,10 @@ def attitude_ned_to_quaternion_enu(phi: float, theta: float, psi: float) -> Quat
 def quaternion_enu_to_attitude_ned(q: Quat) -> Vec3:
     """Marine (φ, θ, ψ) of an ENU/FLU orientation quaternion."""
     return euler_enu_to_ned(*quaternion_to_euler(q))
+
+
+def attitude_through_quaternion(phi: float, theta: float, psi: float) -> Vec3:
+    """A marine attitude as a receiver of it in a message sees it (ψ wrapped, rounding
+    of the quaternion round trip included): the headless runner applies this where the
+    node graph sends an attitude, so that both see bit-identical numbers."""
+    return quaternion_enu_to_attitude_ned(attitude_ned_to_quaternion_enu(phi, theta, psi))

@@ -11,12 +11,14 @@ import math
 from collections.abc import Mapping, Sequence
 
 from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from geometry_msgs.msg import TwistWithCovarianceStamped, Vector3Stamped
-from nav_msgs.msg import Odometry
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseStamped, TwistWithCovarianceStamped, Vector3Stamped
+from nav_msgs.msg import Odometry, Path
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure, Imu, JointState
 
+from auv_dynamics.sensors import DepthReading, DvlReading, ImuReading
+from auv_guidance.los_cte import GuidanceOutput, Mode
 from auv_msgs_py import frames
 
 NS = 1_000_000_000
@@ -183,3 +185,87 @@ def status_values(msg: DiagnosticStatus) -> dict[str, str]:
 
 def _diag3(var: float) -> list[float]:
     return [var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, var]
+
+
+#: /guidance/state keys (NED quantities suffixed _ned; angles rad, lengths m)
+GUIDANCE_KEYS = ('waypoint', 'mode', 'complete', 'cross_track_error', 'path_heading_ned', 'heading_error',
+                 'desired_heading_ned', 'distance_to_go', 'reference_north', 'reference_east')
+
+
+def guidance_state(t_ns: int, g: GuidanceOutput) -> DiagnosticArray:
+    """/guidance/state: one DiagnosticStatus 'guidance' whose values carry ``g`` exactly
+    (floats as repr, so the receiver parses back the same bits)."""
+    msg = DiagnosticArray()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.MAP_FRAME
+    values = (g.waypoint, g.mode.value, g.complete, g.cross_track_error, g.path_heading, g.heading_error,
+              g.desired_heading, g.distance_to_go, g.reference[0], g.reference[1])
+    st = DiagnosticStatus(level=DiagnosticStatus.OK, name='guidance', message=g.mode.value, hardware_id='auv_gnc')
+    st.values = [KeyValue(key=k, value=repr(v) if isinstance(v, float) else str(v))
+                 for k, v in zip(GUIDANCE_KEYS, values, strict=True)]
+    msg.status = [st]
+    return msg
+
+
+def guidance_from_state(msg: DiagnosticArray) -> GuidanceOutput | None:
+    """The GuidanceOutput of a /guidance/state message, or None if malformed or not finite."""
+    try:
+        kv = {v.key: v.value for v in msg.status[0].values}
+        numbers = [float(kv[k]) for k in GUIDANCE_KEYS[3:]]
+        out = GuidanceOutput(
+            complete=kv['complete'] == 'True', waypoint=int(kv['waypoint']), mode=Mode(kv['mode']),
+            cross_track_error=numbers[0], path_heading=numbers[1], heading_error=numbers[2],
+            desired_heading=numbers[3], distance_to_go=numbers[4], reference=(numbers[5], numbers[6]),
+        )
+    except (IndexError, KeyError, ValueError):
+        return None
+    return out if all(map(math.isfinite, numbers)) else None
+
+
+def pose_stamped(t_ns: int, north: float, east: float, down: float, heading_ned: float) -> PoseStamped:
+    """A map-frame (ENU) pose at a NED point with a level orientation of NED heading ψ."""
+    msg = PoseStamped()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.MAP_FRAME
+    p = msg.pose.position
+    p.x, p.y, p.z = frames.ned_to_enu((north, east, down))
+    o = msg.pose.orientation
+    o.x, o.y, o.z, o.w = frames.attitude_ned_to_quaternion_enu(0.0, 0.0, heading_ned)
+    return msg
+
+
+def path(t_ns: int, waypoints: Sequence[tuple[float, float]], down: float) -> Path:
+    """nav_msgs/Path of NED waypoints, in the ENU map frame, each pose heading along its leg."""
+    msg = Path()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.MAP_FRAME
+    poses = []
+    for i, (n, e) in enumerate(waypoints):
+        j = min(i, len(waypoints) - 2)
+        (n0, e0), (n1, e1) = waypoints[j], waypoints[j + 1]
+        poses.append(pose_stamped(t_ns, n, e, down, math.atan2(e1 - e0, n1 - n0)))
+    msg.poses = poses
+    return msg
+
+
+def imu_reading(msg: Imu) -> ImuReading | None:
+    """The marine-frame IMU reading of an Imu message, or None if not finite."""
+    o, a, f = msg.orientation, msg.angular_velocity, msg.linear_acceleration
+    raw = (o.x, o.y, o.z, o.w, a.x, a.y, a.z, f.x, f.y, f.z)
+    if not all(map(math.isfinite, raw)):
+        return None
+    return ImuReading(frames.quaternion_enu_to_attitude_ned((o.x, o.y, o.z, o.w)),
+                      frames.flu_to_frd((a.x, a.y, a.z)), frames.flu_to_frd((f.x, f.y, f.z)))
+
+
+def dvl_reading(msg: TwistWithCovarianceStamped) -> DvlReading | None:
+    """The FRD velocity of a DVL message, or None if not finite."""
+    v = msg.twist.twist.linear
+    if not all(map(math.isfinite, (v.x, v.y, v.z))):
+        return None
+    return DvlReading(frames.flu_to_frd((v.x, v.y, v.z)))
+
+
+def depth_reading(msg: FluidPressure) -> DepthReading | None:
+    """The pressure of a FluidPressure message, or None if not finite."""
+    return DepthReading(msg.fluid_pressure) if math.isfinite(msg.fluid_pressure) else None

@@ -48,12 +48,15 @@ WAVE_ELEVATION = Topic('/env/wave_elevation', 'std_msgs/msg/Float64')
 PLANT_STATUS = Topic('/sim/plant_status', 'diagnostic_msgs/msg/DiagnosticStatus', LATCHED)
 LIMITER_STATUS = Topic('/control/limiter_status', 'diagnostic_msgs/msg/DiagnosticStatus', LATCHED)
 GRAPH_READY = Topic('/sim/ready', 'std_msgs/msg/String', READY)
+GUIDANCE_STATE = Topic('/guidance/state', 'diagnostic_msgs/msg/DiagnosticArray')
+GUIDANCE_REFERENCE = Topic('/guidance/reference', 'geometry_msgs/msg/PoseStamped')
+NAV_STATUS = Topic('/nav/status', 'diagnostic_msgs/msg/DiagnosticStatus', LATCHED)
 
 #: Everything the recorder takes by default.
 CONTRACT: tuple[Topic, ...] = (
     CLOCK, TRUTH_ODOM, IMU, DVL, DEPTH, NAV_ODOM, MISSION_PATH, MISSION_STATUS,
     CONTROL_COMMAND, ACTUATOR_COMMAND, ACTUATOR_STATE, CURRENT, WAVE_ELEVATION,
-    PLANT_STATUS, LIMITER_STATUS,
+    PLANT_STATUS, LIMITER_STATUS, GUIDANCE_STATE, GUIDANCE_REFERENCE, NAV_STATUS,
 )
 BY_NAME: dict[str, Topic] = {t.name: t for t in (*CONTRACT, GRAPH_READY)}
 

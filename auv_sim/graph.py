@@ -36,15 +36,36 @@ STATIC: dict[str, Endpoints] = {
     ),
     'limiter': Endpoints(
         publishes=(tp.ACTUATOR_COMMAND.name, tp.LIMITER_STATUS.name),
-        subscribes=(tp.CONTROL_COMMAND.name,),
+        subscribes=(tp.CONTROL_COMMAND.name, tp.MISSION_STATUS.name),
+    ),
+    'navigator': Endpoints(
+        publishes=(tp.NAV_ODOM.name, tp.NAV_STATUS.name),
+        subscribes=(tp.IMU.name, tp.DVL.name, tp.DEPTH.name),
+    ),
+    'guidance': Endpoints(
+        publishes=(tp.GUIDANCE_STATE.name, tp.GUIDANCE_REFERENCE.name, tp.MISSION_PATH.name,
+                   tp.MISSION_STATUS.name),
+        subscribes=(tp.NAV_ODOM.name, tp.CLOCK.name),
+    ),
+    'heading_controller': Endpoints(
+        publishes=(tp.CONTROL_COMMAND.name,),
+        subscribes=(tp.NAV_ODOM.name, tp.GUIDANCE_STATE.name),
+    ),
+    'depth_controller': Endpoints(
+        publishes=(tp.CONTROL_COMMAND.name,),
+        subscribes=(tp.NAV_ODOM.name,),
     ),
 }
+#: the navigator of a controller-only study reads ground truth instead of the sensors
+TRUTH_NAVIGATOR = Endpoints(publishes=STATIC['navigator'].publishes, subscribes=(tp.TRUTH_ODOM.name,))
 
 
-def endpoints(kind: str, record_topics: Sequence[str]) -> Endpoints:
+def endpoints(kind: str, record_topics: Sequence[str], truth_navigation: bool = False) -> Endpoints:
     """Endpoints of ``kind``; the recorder subscribes ``record_topics``."""
     if kind == 'recorder':
         return Endpoints(publishes=(), subscribes=tuple(record_topics))
+    if kind == 'navigator' and truth_navigation:
+        return TRUTH_NAVIGATOR
     return STATIC[kind]
 
 
@@ -55,11 +76,11 @@ def recordable(nodes: Iterable[str], wanted: Sequence[str]) -> tuple[str, ...]:
 
 
 def expected_peers(
-    nodes: Sequence[str], me: str, record_topics: Sequence[str]
+    nodes: Sequence[str], me: str, record_topics: Sequence[str], truth_navigation: bool = False
 ) -> tuple[dict[str, int], dict[str, int]]:
     """(subscribers per published topic, publishers per subscribed topic) ``me`` should see."""
-    others = [endpoints(n, record_topics) for n in nodes if n != me]
-    mine = endpoints(me, record_topics)
+    others = [endpoints(n, record_topics, truth_navigation) for n in nodes if n != me]
+    mine = endpoints(me, record_topics, truth_navigation)
     subs = {t: sum(t in o.subscribes for o in others) for t in mine.publishes}
     pubs = {t: sum(t in o.publishes for o in others) for t in mine.subscribes}
     return subs, pubs

@@ -1,8 +1,10 @@
 """Headless runner: the same cores as the node graph, stepped in a plain loop without ROS.
 
-It reproduces lockstep exactly: at step k the sensors are sampled, the command source
-answers t_k, the limiter limits it, and the world holds the result over [t_k, t_{k+1}).
-Truth is stored in arrays preallocated for the whole run.
+It reproduces lockstep exactly: at step k the sensors are sampled, the command source (the
+open-loop table, or the closed loop of ``auv_sim.autopilot``) answers t_k, the limiter
+limits it, and the world holds the result over [t_k, t_{k+1}). The run ends when the
+source is done (table duration, last waypoint) or at the time limit. Results are stored in
+arrays preallocated for the whole run.
 """
 
 from __future__ import annotations
@@ -13,7 +15,12 @@ import numpy as np
 
 from auv_control.limiter import SaturationRateLimiter
 from auv_dynamics.world import World, WorldConfig
+from auv_guidance.los_cte import Mode
+from auv_sim.autopilot import Autopilot
+from auv_sim.metrics import RouteMetrics, route_metrics
 from auv_sim.scenario import Scenario
+
+MODE_CODES = {Mode.CTE: 0, Mode.LOS: 1}
 
 
 def world_config(scenario: Scenario) -> WorldConfig:
@@ -38,6 +45,19 @@ def make_limiter(scenario: Scenario) -> SaturationRateLimiter:
 
 
 @dataclass(frozen=True)
+class GuidanceTrace:
+    """Closed-loop extras per guided control step (every step but the one that completes
+    the mission, which has no guidance output — as in a bag): estimate, active waypoint,
+    mode code, e."""
+
+    nav: np.ndarray
+    waypoint: np.ndarray
+    mode: np.ndarray
+    cross_track_error: np.ndarray
+    reached_at: tuple[int, ...]
+
+
+@dataclass(frozen=True)
 class HeadlessResult:
     """Truth at every control step: t (s), x (12-state NED/FRD), actuators, commands."""
 
@@ -47,28 +67,67 @@ class HeadlessResult:
     commands: np.ndarray
     limiter: SaturationRateLimiter
     complete: bool
+    guidance: GuidanceTrace | None
 
 
 def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessResult:
-    """Run ``scenario`` for its open-loop duration (or ``duration`` s)."""
+    """Run ``scenario`` until its source is done (or for ``duration`` s of sim time)."""
     world = World(world_config(scenario))
     table = scenario.open_loop
+    gnc = scenario.gnc
+    autopilot = Autopilot(gnc, scenario.vehicle, scenario.timing.control_period) if gnc is not None else None
     limiter = make_limiter(scenario)
-    end = min(duration if duration is not None else table.duration, scenario.time_limit)
+    end = min(duration if duration is not None else scenario.duration, scenario.time_limit)
     steps = round(end / scenario.timing.control_period)
     n_act = len(scenario.vehicle.actuators)
     t = np.empty(steps + 1)
     x = np.empty((steps + 1, 12))
     act = np.empty((steps + 1, n_act))
-    cmd = np.empty((steps + 1, n_act))
+    cmd = np.full((steps + 1, n_act), np.nan)
+    nav = np.empty((steps + 1, 12))
+    waypoint = np.zeros(steps + 1, dtype=np.int32)
+    mode = np.zeros(steps + 1, dtype=np.int8)
+    cte = np.empty(steps + 1)
+    complete = False
+    k = 0
     for k in range(steps + 1):
         tk = world.time
         t[k] = tk
         x[k] = world.plant.x
         act[k] = world.plant.actuators.positions
-        world.sample_sensors()
-        command = limiter(tk, table.command_at(tk))
+        sample = world.sample_sensors()
+        if autopilot is not None:
+            out = autopilot(sample, world.plant.x)
+            nav[k] = out.nav
+            waypoint[k] = out.guidance.waypoint
+            mode[k] = MODE_CODES[out.guidance.mode]
+            cte[k] = out.guidance.cross_track_error
+            if out.command is None:
+                complete = True
+                break
+            wanted = out.command
+        else:
+            assert table is not None
+            if table.complete(tk):
+                complete = True
+                break
+            wanted = list(table.command_at(tk))
+        command = limiter(tk, wanted)
         cmd[k] = command
         if k < steps:
             world.step(command)
-    return HeadlessResult(t, x, act, cmd, limiter, table.complete(t[-1]))
+    n = k + 1
+    trace = None
+    if autopilot is not None:
+        m = k if complete else n
+        trace = GuidanceTrace(nav[:m], waypoint[:m], mode[:m], cte[:m], tuple(autopilot.guidance.reached_at))
+    return HeadlessResult(t[:n], x[:n], act[:n], cmd[:n], limiter, complete, trace)
+
+
+def headless_route_metrics(res: HeadlessResult, scenario: Scenario) -> RouteMetrics:
+    """Route metrics of a closed-loop headless run (the same as of its bag)."""
+    assert res.guidance is not None and scenario.gnc is not None
+    g = res.guidance
+    m = len(g.waypoint)
+    return route_metrics(res.t[:m], res.x[:m, 6:8], g.nav[:, 6:8], g.waypoint, g.mode, scenario.gnc.guidance.route,
+                         res.complete)

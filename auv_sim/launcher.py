@@ -42,6 +42,10 @@ from auv_sim.scenario import Scenario
 NODE_MODULES: dict[str, str] = {
     'plant': 'auv_dynamics.nodes.plant_node',
     'open_loop': 'auv_control.nodes.open_loop_node',
+    'navigator': 'auv_guidance.nodes.navigator_node',
+    'guidance': 'auv_guidance.nodes.guidance_node',
+    'heading_controller': 'auv_control.nodes.heading_controller_node',
+    'depth_controller': 'auv_control.nodes.depth_controller_node',
     'limiter': 'auv_control.nodes.limiter_node',
     'recorder': 'auv_sim.nodes.recorder_node',
 }
@@ -214,7 +218,7 @@ def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdou
             executor.add_node(node)
         monitor = Monitor(context)
         executor.add_node(monitor)
-        progress = Progress(scenario.open_loop.duration, out, opts.quiet)
+        progress = Progress(scenario.duration, out, opts.quiet)
         start = time.monotonic()
         outcome = None
         while outcome is None:
@@ -265,7 +269,7 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
                 node_command(kind, node_parameters(kind, opts, scenario)),
                 env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
             )
-        progress = Progress(scenario.open_loop.duration, out, opts.quiet)
+        progress = Progress(scenario.duration, out, opts.quiet)
         start = time.monotonic()
         monitor.last_progress = start + opts.startup_timeout - opts.stall_timeout
         reason = None

@@ -24,9 +24,14 @@ from auv_dynamics.sensors import NoiseParams, SensorParams
 from auv_dynamics.vehicle import ActuatorKind, ActuatorSpec, Limits, RigidBody, VehicleParams
 from auv_dynamics.waves import WaveParams
 from auv_sim.errors import ConfigError
+from auv_sim.gnc_config import GncConfig, parse_gnc
 from auv_sim.schema import Fields
 
-NODE_KINDS = ('plant', 'open_loop', 'limiter', 'recorder')
+NODE_KINDS = ('plant', 'open_loop', 'navigator', 'guidance', 'heading_controller', 'depth_controller', 'limiter',
+              'recorder')
+#: nodes that only one kind of command source uses
+SOURCE_NODES = {'open_loop': ('open_loop',),
+                'gnc': ('navigator', 'guidance', 'heading_controller', 'depth_controller')}
 MODES = ('lockstep', 'realtime')
 
 
@@ -82,8 +87,17 @@ class Scenario:
     initial: InitialState
     sensors: SensorParams
     nodes: tuple[str, ...]
-    open_loop: OpenLoopTable
+    open_loop: OpenLoopTable | None
+    gnc: GncConfig | None
     mode: str
+
+    @property
+    def duration(self) -> float:
+        """The command source's duration (s): the table's, or the closed loop's budget."""
+        if self.gnc is not None:
+            return self.gnc.duration
+        assert self.open_loop is not None
+        return self.open_loop.duration
 
 
 def _read_yaml(path: Path, what: str) -> Any:
@@ -293,7 +307,6 @@ def _initial(f: Fields, vehicle: VehicleParams) -> InitialState:
 
 def _open_loop(f: Fields, vehicle: VehicleParams, time_limit: float) -> OpenLoopTable:
     f.only(('type', 'duration', 'table'))
-    f.string('type', choices=('open_loop',))
     duration = f.positive('duration')
     if duration > time_limit:
         raise f.error('duration', f'must be <= time_limit ({time_limit:g} s), got {duration:g}')
@@ -345,11 +358,19 @@ def load_scenario(
     vehicle = load_vehicle(f.string('vehicle'))
     timing = _timing(f.sub('timing', {}))
     time_limit = f.positive('time_limit')
-    nodes = f.raw('nodes', list(NODE_KINDS))
-    if not isinstance(nodes, list) or any(n not in NODE_KINDS for n in nodes) or 'plant' not in nodes:
-        raise f.error('nodes', f'must be a list of {", ".join(NODE_KINDS)} including plant; got {nodes!r}')
+    source = f.sub('command_source')
+    kind = source.string('type', choices=SOURCE_NODES)
+    others = {n for k, ns in SOURCE_NODES.items() if k != kind for n in ns}
+    default_nodes = [n for n in NODE_KINDS if n not in others]
+    nodes = f.raw('nodes', default_nodes)
+    if (not isinstance(nodes, list) or any(n not in NODE_KINDS or n in others for n in nodes)
+            or 'plant' not in nodes):
+        raise f.error('nodes', f'must be a list of {", ".join(default_nodes)} including plant '
+                               f'(command source {kind}); got {nodes!r}')
     if seed is not None and (seed < 0 or seed >= 2**32):
         raise ConfigError(f'seed: must be an integer in [0, 2^32), got {seed}')
+    initial = _initial(f.sub('initial', {}), vehicle)
+    body = vehicle.rigid_body
     return Scenario(
         name=f.string('name'),
         description=f.string('description', ''),
@@ -358,9 +379,10 @@ def load_scenario(
         seed=seed if seed is not None else f.integer('seed', 0, high=2**32 - 1),
         time_limit=time_limit,
         timing=timing,
-        initial=_initial(f.sub('initial', {}), vehicle),
+        initial=initial,
         sensors=_sensors(f.sub('sensors', {}), timing),
         nodes=tuple(nodes),
-        open_loop=_open_loop(f.sub('command_source'), vehicle, time_limit),
+        open_loop=_open_loop(source, vehicle, time_limit) if kind == 'open_loop' else None,
+        gnc=parse_gnc(source, vehicle, initial, time_limit, body.rho * body.g) if kind == 'gnc' else None,
         mode=mode,
     )

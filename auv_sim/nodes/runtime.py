@@ -32,7 +32,8 @@ from auv_msgs_py import topics as tp
 from auv_msgs_py.qos import to_rclpy
 from auv_msgs_py.topics import Topic
 from auv_sim import graph
-from auv_sim.errors import AuvSimError
+from auv_sim.errors import AuvSimError, ConfigError
+from auv_sim.gnc_config import GncConfig
 from auv_sim.scenario import Scenario, load_scenario
 
 STEADY = ClockType.STEADY_TIME
@@ -70,7 +71,10 @@ class ScenarioNode(Node):
         self.joint_names = vehicle.actuator_names
         self.joint_fins = tuple(a.kind is ActuatorKind.FIN for a in vehicle.actuators)
         self.record_topics = graph.recordable(self.scenario.nodes, self.get_parameter('record_topics').value)
-        self._want_subs, self._want_pubs = graph.expected_peers(self.scenario.nodes, self.kind, self.record_topics)
+        gnc = self.scenario.gnc
+        self._want_subs, self._want_pubs = graph.expected_peers(
+            self.scenario.nodes, self.kind, self.record_topics,
+            truth_navigation=gnc is not None and gnc.navigation.source == 'truth')
         self._contract_pubs: dict[str, Publisher] = {}
         self._contract_subs: dict[str, Subscription] = {}
         self.ready = False
@@ -82,6 +86,13 @@ class ScenarioNode(Node):
             self.create_subscription(DiagnosticStatus, tp.PLANT_STATUS.name, self._on_plant_status,
                                      to_rclpy(tp.PLANT_STATUS.qos))
         self._ready_timer = self.create_timer(0.02, self._check_ready, clock=self.steady)
+
+    def require_gnc(self) -> GncConfig:
+        """The scenario's closed-loop configuration; a ConfigError if it has none."""
+        if self.scenario.gnc is None:
+            msg = f'scenario.command_source: node {self.kind!r} needs type gnc'
+            raise ConfigError(msg)
+        return self.scenario.gnc
 
     def publisher(self, topic: Topic) -> Publisher:
         """Create the publisher of a contract topic with its contract QoS."""

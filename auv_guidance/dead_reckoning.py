@@ -1,0 +1,87 @@
+"""Dead-reckoning navigator: horizontal position from DVL velocity rotated by IMU attitude.
+
+Gao et al. 2012 §3.1: "the displacement of the new AUV on the horizontal plane cannot be
+measured directly, which could be got through the dead reckoning". Per control step k:
+
+* attitude and body rates are the latest IMU reading; body velocity the latest DVL
+  reading (bottom lock: velocity over ground, so currents need no model);
+* the NED velocity v_k = R(Θ_k) ν_k (Fossen 2021 eq. (2.18)) is integrated by the
+  trapezoidal rule, p_k = p_{k-1} + T (v_{k-1} + v_k)/2;
+* depth comes from pressure, D = (p - p_atm)/(ρ g), not from integration.
+
+The horizontal standard deviation grows with the distance travelled d,
+σ(d) = √(σ_0² + (f d)²), f the drift fraction (DVL-aided DR is typically 0.2–1 % of
+distance travelled; Paull et al. 2014, IEEE J. Ocean. Eng. 39(1)). The estimate is a
+12-state in the plant's layout [u v w p q r N E D φ θ ψ].
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from auv_dynamics.kinematics import rotation_matrix
+from auv_dynamics.sensors import ATMOSPHERE_PA, DepthReading, DvlReading, ImuReading
+
+
+@dataclass(frozen=True)
+class DeadReckoningParams:
+    """Initial fix (NED, m) and its σ_0 (m), drift fraction f, water ρ g (Pa/m)."""
+
+    initial_position: tuple[float, float, float]
+    initial_sigma: float = 0.5
+    drift_fraction: float = 0.005
+    rho_g: float = 1025.0 * 9.81
+
+
+class DeadReckoning:
+    """Integrates the sensor stream into a navigation estimate."""
+
+    def __init__(self, params: DeadReckoningParams, control_period: float) -> None:
+        self.params = params
+        self._period = control_period
+        self._pos = list(params.initial_position)
+        self._attitude = (0.0, 0.0, 0.0)
+        self._rates = (0.0, 0.0, 0.0)
+        self._velocity = (0.0, 0.0, 0.0)
+        self._v_ned: tuple[float, float, float] | None = None
+        self.distance = 0.0
+
+    def update(self, imu: ImuReading | None, dvl: DvlReading | None, depth: DepthReading | None) -> list[float]:
+        """Fold in the readings of one control step (None: not due) and return x̂_k."""
+        if imu is not None:
+            self._attitude, self._rates = imu.attitude, imu.rates
+        if dvl is not None:
+            self._velocity = dvl.velocity
+        if depth is not None:
+            self._pos[2] = (depth.pressure - ATMOSPHERE_PA) / self.params.rho_g
+        rot = rotation_matrix(*self._attitude)
+        v = self._velocity
+        v_ned = (
+            rot[0][0] * v[0] + rot[0][1] * v[1] + rot[0][2] * v[2],
+            rot[1][0] * v[0] + rot[1][1] * v[1] + rot[1][2] * v[2],
+        )
+        if self._v_ned is not None:
+            dn = 0.5 * self._period * (self._v_ned[0] + v_ned[0])
+            de = 0.5 * self._period * (self._v_ned[1] + v_ned[1])
+            self._pos[0] += dn
+            self._pos[1] += de
+            self.distance += math.hypot(dn, de)
+        self._v_ned = (v_ned[0], v_ned[1], 0.0)
+        return [*self._velocity, *self._rates, *self._pos, *self._attitude]
+
+    @property
+    def sigma(self) -> float:
+        """Horizontal position standard deviation σ(d), m."""
+        p = self.params
+        return math.hypot(p.initial_sigma, p.drift_fraction * self.distance)
+
+    def covariance(self) -> Sequence[float]:
+        """6×6 pose covariance (row-major, ENU/FLU order x y z roll pitch yaw) for Odometry."""
+        cov = [0.0] * 36
+        var = self.sigma**2
+        cov[0] = cov[7] = var
+        cov[14] = 0.01  # depth from pressure, ~0.1 m
+        cov[21] = cov[28] = cov[35] = 0.002**2
+        return cov

@@ -1,0 +1,98 @@
+"""`navigator` node: dead reckoning from /sensors/imu, /sensors/dvl and /sensors/depth into
+/nav/odom (with a covariance that grows with the distance travelled), or — for
+controller-only studies, ``navigation.source: truth`` — /truth/odom passed through.
+
+In lockstep it publishes /nav/odom stamped t_k once every sensor due at step k has arrived
+(the sensors' schedule is the scenario's, so it knows which are due). Non-finite readings
+are rejected and counted; the step goes on without them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from nav_msgs.msg import Odometry
+from rclpy.context import Context
+
+from auv_dynamics.world import sensor_every
+from auv_guidance.dead_reckoning import DeadReckoning
+from auv_msgs_py import messages as mm
+from auv_msgs_py import topics as tp
+from auv_sim.nodes.runtime import ScenarioNode, main_for
+from auv_sim.nodes.stamp_sync import StampSync
+
+SENSORS = ('imu', 'dvl', 'depth')
+STATUS_EVERY = 20
+
+
+class NavigatorNode(ScenarioNode):
+    """Dead-reckoning navigator."""
+
+    kind = 'navigator'
+
+    def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
+        super().__init__(context, overrides)
+        gnc = self.require_gnc()
+        sc = self.scenario
+        self._period_ns = round(sc.timing.control_period * 1e9)
+        self._every = sensor_every(sc.sensors, sc.timing.control_period)
+        self._odom = self.publisher(tp.NAV_ODOM)
+        self._status = self.publisher(tp.NAV_STATUS)
+        self.rejected = 0
+        self._n = 0
+        self.dr: DeadReckoning | None = None
+        if gnc.navigation.source == 'truth':
+            self.subscription(tp.TRUTH_ODOM, self._on_truth)
+        else:
+            self.dr = DeadReckoning(gnc.navigation.dead_reckoning, sc.timing.control_period)
+            self._sync = StampSync(self._due)
+            self.subscription(tp.IMU, lambda m: self._on_sensor('imu', m, mm.imu_reading(m)))
+            self.subscription(tp.DVL, lambda m: self._on_sensor('dvl', m, mm.dvl_reading(m)))
+            self.subscription(tp.DEPTH, lambda m: self._on_sensor('depth', m, mm.depth_reading(m)))
+
+    def _due(self, t_ns: int) -> list[str]:
+        k = t_ns // self._period_ns
+        return [name for name, every in zip(SENSORS, self._every, strict=True) if k % every == 0]
+
+    def _on_sensor(self, key: str, msg: Any, reading: object | None) -> None:
+        if reading is None:
+            self.rejected += 1
+            self.get_logger().warning(f'rejected non-finite {key} reading ({self.rejected} so far)')
+        t_ns = mm.to_ns(msg.header.stamp)
+        got = self._sync.add(t_ns, key, reading)
+        if got is None:
+            return
+        assert self.dr is not None
+        x = self.dr.update(got.get('imu'), got.get('dvl'), got.get('depth'))
+        self._publish(t_ns, x, self.dr.covariance())
+
+    def _on_truth(self, msg: Odometry) -> None:
+        x = mm.state_from_odometry(msg)
+        if x is None:
+            self.rejected += 1
+            return
+        self._publish(mm.to_ns(msg.header.stamp), x, None)
+
+    def _publish(self, t_ns: int, x: list[float], covariance: Any) -> None:
+        self._odom.publish(mm.odometry(t_ns, x, covariance=covariance))
+        self._n += 1
+        if self._n % STATUS_EVERY == 0:
+            self._publish_status()
+
+    def _publish_status(self) -> None:
+        values: dict[str, object] = {'source': self.scenario.gnc.navigation.source if self.scenario.gnc else '',
+                                     'rejected': self.rejected}
+        if self.dr is not None:
+            values['distance'] = f'{self.dr.distance:.2f}'
+            values['sigma'] = f'{self.dr.sigma:.3f}'
+        self._status.publish(mm.status('navigator', 'running', '', values))
+
+    def close(self) -> None:
+        self._publish_status()
+
+
+main = main_for(NavigatorNode)
+
+if __name__ == '__main__':
+    raise SystemExit(main())

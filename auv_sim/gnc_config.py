@@ -1,0 +1,171 @@
+"""The closed-loop (``command_source.type: gnc``) part of a scenario, validated.
+
+```yaml
+command_source:
+  type: gnc
+  duration: 1500.0                 # sim-time budget; the mission ends at the last waypoint
+  navigation: {source: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, stale_timeout: 1.0}
+  guidance:
+    type: gao2012_los_cte
+    waypoints: [[0, 0], [275, 60]]   # NED (north, east), m
+    switching: {rule: radius, threshold: 10.0}   # or {rule: projection, threshold: rho}
+    los_enter_deg: 40.0
+    los_exit_deg: 30.0
+    lookahead: 15.0
+  heading: {type: gao2012_smc, lam: 0.15, eta1: 0.02, phi1: 0.05, lam2: 0.4, eta2: 0.05, phi2: 0.05}
+  depth: {type: pd, depth: 6.0, k_z: 0.15, max_pitch_deg: 20, k_theta: 2.0, k_q: 2.0}
+  fixed: {propeller: 125.0, bow_plane_deg: 0.0}  # joints no controller drives
+  safe: {propeller: 30.0}                        # failsafe command (others 0)
+```
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from auv_control.depth_pd import DepthPdParams
+from auv_control.heading_smc import HeadingSmcParams
+from auv_control.yaw_model import YawModel
+from auv_dynamics.plant import InitialState
+from auv_dynamics.vehicle import ActuatorKind, VehicleParams
+from auv_guidance.dead_reckoning import DeadReckoningParams
+from auv_guidance.los_cte import GuidanceParams
+from auv_guidance.route import Route
+from auv_guidance.switching import SwitchParams, SwitchRule
+from auv_sim.schema import Fields, check_number
+
+NAV_SOURCES = ('dead_reckoning', 'truth')
+#: controller type → the joints it drives
+HEADING_TYPES = {'gao2012_smc': ('rudder',)}
+DEPTH_TYPES = {'pd': ('stern_plane',)}
+
+
+@dataclass(frozen=True)
+class NavigationConfig:
+    source: str
+    dead_reckoning: DeadReckoningParams
+    stale_timeout: float  # s of sim time without /nav/odom before the mission aborts
+
+
+@dataclass(frozen=True)
+class GncConfig:
+    """Navigator, guidance and per-plane controllers of a closed-loop scenario."""
+
+    duration: float
+    navigation: NavigationConfig
+    guidance: GuidanceParams
+    heading: HeadingSmcParams
+    depth: DepthPdParams
+    driven: Mapping[str, tuple[str, ...]]  # node kind → joints it commands
+    fixed: Mapping[str, float]             # joint → constant command
+    safe: tuple[float, ...]                # failsafe command, vehicle joint order
+
+
+def _joint_values(f: Fields, vehicle: VehicleParams, allowed: tuple[str, ...]) -> dict[str, float]:
+    keys = {}
+    for spec in vehicle.actuators:
+        if spec.name in allowed:
+            keys[f'{spec.name}_deg' if spec.kind is ActuatorKind.FIN else spec.name] = spec
+    f.only(keys)
+    out = {}
+    for key, spec in keys.items():
+        if not f.has(key):
+            continue
+        lim = spec.limits.amplitude
+        if spec.kind is ActuatorKind.FIN:
+            out[spec.name] = math.radians(f.number(key, low=-math.degrees(lim), high=math.degrees(lim)))
+        else:
+            out[spec.name] = f.number(key, low=-lim, high=lim)
+    return out
+
+
+def _route(f: Fields) -> Route:
+    raw = f.raw('waypoints')
+    where = f.where('waypoints')
+    if not isinstance(raw, list) or len(raw) < 2:
+        raise f.error('waypoints', f'must be a list of at least two [north, east] points, got {raw!r}')
+    points = []
+    for i, p in enumerate(raw):
+        if not isinstance(p, list | tuple) or len(p) != 2:
+            raise f.error('waypoints', f'[{i}] must be [north, east], got {p!r}')
+        points.append((check_number(p[0], f'{where}[{i}][0]'), check_number(p[1], f'{where}[{i}][1]')))
+    try:
+        return Route.from_points(points)
+    except ValueError as exc:
+        raise f.error('waypoints', str(exc)) from exc
+
+
+def _guidance(f: Fields) -> GuidanceParams:
+    f.only(('type', 'waypoints', 'switching', 'los_enter_deg', 'los_exit_deg', 'lookahead'))
+    f.string('type', choices=('gao2012_los_cte',))
+    sw = f.sub('switching')
+    sw.only(('rule', 'threshold'))
+    switching = SwitchParams(SwitchRule(sw.string('rule', choices=[r.value for r in SwitchRule])),
+                             sw.positive('threshold'))
+    enter = f.number('los_enter_deg', 40.0, low=0.0, high=180.0, strict_low=True)
+    exit_ = f.number('los_exit_deg', 30.0, low=0.0, high=enter, strict_low=True)
+    return GuidanceParams(_route(f), switching, math.radians(enter), math.radians(exit_), f.positive('lookahead', 15.0))
+
+
+def _heading(f: Fields, vehicle: VehicleParams) -> HeadingSmcParams:
+    f.only(('type', 'lam', 'eta1', 'phi1', 'lam2', 'eta2', 'phi2', 'singular_cos'))
+    f.string('type', choices=HEADING_TYPES)
+    d = HeadingSmcParams(YawModel.from_vehicle(vehicle))
+    return HeadingSmcParams(
+        d.model,
+        lam=f.positive('lam', d.lam), eta1=f.positive('eta1', d.eta1), phi1=f.positive('phi1', d.phi1),
+        lam2=f.positive('lam2', d.lam2), eta2=f.positive('eta2', d.eta2), phi2=f.positive('phi2', d.phi2),
+        singular_cos=f.number('singular_cos', d.singular_cos, low=0.0, high=1.0, strict_low=True),
+    )
+
+
+def _depth(f: Fields) -> DepthPdParams:
+    f.only(('type', 'depth', 'k_z', 'max_pitch_deg', 'k_theta', 'k_q'))
+    f.string('type', choices=DEPTH_TYPES)
+    d = DepthPdParams(0.0)
+    return DepthPdParams(
+        depth=f.number('depth', low=0.0),
+        k_z=f.positive('k_z', d.k_z),
+        max_pitch=math.radians(f.number('max_pitch_deg', math.degrees(d.max_pitch), low=0.0, high=80.0,
+                                        strict_low=True)),
+        k_theta=f.positive('k_theta', d.k_theta),
+        k_q=f.number('k_q', d.k_q, low=0.0),
+    )
+
+
+def parse_gnc(f: Fields, vehicle: VehicleParams, initial: InitialState, time_limit: float, rho_g: float) -> GncConfig:
+    """Validate ``command_source`` of type gnc."""
+    f.only(('type', 'duration', 'navigation', 'guidance', 'heading', 'depth', 'fixed', 'safe'))
+    duration = f.positive('duration')
+    if duration > time_limit:
+        raise f.error('duration', f'must be <= time_limit ({time_limit:g} s), got {duration:g}')
+    nf = f.sub('navigation', {})
+    nf.only(('source', 'initial_sigma', 'drift_fraction', 'stale_timeout'))
+    nav = NavigationConfig(
+        source=nf.string('source', 'dead_reckoning', choices=NAV_SOURCES),
+        dead_reckoning=DeadReckoningParams(
+            initial_position=initial.position,
+            initial_sigma=nf.number('initial_sigma', 0.5, low=0.0),
+            drift_fraction=nf.number('drift_fraction', 0.005, low=0.0, high=1.0),
+            rho_g=rho_g,
+        ),
+        stale_timeout=nf.positive('stale_timeout', 1.0),
+    )
+    driven = {'heading_controller': HEADING_TYPES['gao2012_smc'], 'depth_controller': DEPTH_TYPES['pd']}
+    driven_joints = {j for joints in driven.values() for j in joints}
+    undriven = tuple(n for n in vehicle.actuator_names if n not in driven_joints)
+    fixed = dict.fromkeys(undriven, 0.0)
+    fixed.update(_joint_values(f.sub('fixed', {}), vehicle, undriven))
+    safe_values = _joint_values(f.sub('safe', {}), vehicle, vehicle.actuator_names)
+    return GncConfig(
+        duration=duration,
+        navigation=nav,
+        guidance=_guidance(f.sub('guidance')),
+        heading=_heading(f.sub('heading'), vehicle),
+        depth=_depth(f.sub('depth')),
+        driven=driven,
+        fixed=fixed,
+        safe=tuple(safe_values.get(n, 0.0) for n in vehicle.actuator_names),
+    )

@@ -1,0 +1,91 @@
+"""Route-following metrics of a run, from arrays (a headless result or a bag read back).
+
+* waypoints reached, in order (from the active-waypoint trace);
+* per leg, the true cross-track error (truth position against the leg, Gao eqs. (16)-(17))
+  RMS and max over the leg's steady part — from ``transient`` metres after the leg's start
+  (the turn onto it) to its end;
+* time in each guidance mode; mission time;
+* dead-reckoning drift: |p̂ - p| in the horizontal at the end, as % of the true distance
+  travelled.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from auv_guidance.geometry import cross_track_error, distance_to_go
+from auv_guidance.route import Route
+
+MODE_NAMES = ('cte', 'los')
+
+
+@dataclass(frozen=True)
+class LegStats:
+    leg: int             # segment index i (from waypoint i-1 to i)
+    samples: int         # steady-part samples
+    rms: float           # m (nan without steady samples)
+    max: float           # m
+
+
+@dataclass(frozen=True)
+class RouteMetrics:
+    reached: tuple[int, ...]        # waypoint indices reached, in order
+    legs: tuple[LegStats, ...]
+    mode_time: dict[str, float]     # s per mode
+    mission_time: float             # s
+    distance: float                 # m, true horizontal distance travelled
+    drift_m: float                  # m, final horizontal DR error
+    drift_percent: float            # % of distance travelled
+
+    def lines(self) -> list[str]:
+        """Human-readable summary lines."""
+        out = [f'waypoints reached in order: {list(self.reached)}',
+               f'mission time {self.mission_time:.1f} s over {self.distance:.0f} m; '
+               + ', '.join(f'{m} mode {v:.1f} s' for m, v in self.mode_time.items()),
+               f'dead-reckoning drift {self.drift_m:.2f} m = {self.drift_percent:.2f} % of distance travelled',
+               'cross-track error after the turn transient (truth): ']
+        out += [f'  leg {s.leg}: RMS {s.rms:.3f} m, max {s.max:.3f} m ({s.samples} samples)' for s in self.legs]
+        return out
+
+
+def route_metrics(
+    t: np.ndarray,
+    truth_ne: np.ndarray,
+    nav_ne: np.ndarray,
+    waypoint: np.ndarray,
+    mode: np.ndarray,
+    route: Route,
+    complete: bool,
+    transient: float = 40.0,
+) -> RouteMetrics:
+    """Metrics of one run; arrays are per control step (waypoint = active target index),
+    ``complete`` whether the guidance reported the last waypoint reached."""
+    dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
+    # the active target only moves forward: every index it left behind was reached, in order
+    reached = [int(w) for w in np.unique(waypoint) if np.any(waypoint > w)]
+    if complete:
+        reached.append(len(route.segments))
+    legs = []
+    for i, seg in enumerate(route.segments, start=1):
+        idx = np.flatnonzero(waypoint == i)
+        errs = [cross_track_error((n, e), seg) for n, e in truth_ne[idx]
+                if seg.length - distance_to_go((n, e), seg) >= transient]
+        arr = np.abs(np.array(errs))
+        legs.append(LegStats(i, len(arr), float(np.sqrt(np.mean(arr**2))) if len(arr) else math.nan,
+                             float(arr.max()) if len(arr) else math.nan))
+    steps = np.diff(truth_ne, axis=0)
+    distance = float(np.hypot(steps[:, 0], steps[:, 1]).sum())
+    drift = float(np.hypot(*(nav_ne[-1] - truth_ne[-1])))
+    return RouteMetrics(
+        reached=tuple(reached),
+        legs=tuple(legs),
+        mode_time={name: float(np.count_nonzero(mode == code) * dt) for code, name in enumerate(MODE_NAMES)},
+        mission_time=float(t[-1] - t[0]),
+        distance=distance,
+        drift_m=drift,
+        drift_percent=100.0 * drift / distance if distance > 0 else 0.0,
+    )
+

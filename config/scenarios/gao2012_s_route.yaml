@@ -1,0 +1,32 @@
+name: gao2012_s_route
+description: >-
+  Gao et al. 2012 §4.1: NPS AUV II follows the S-shaped route with the combined cross-track-error /
+  line-of-sight sliding-mode steering, dead-reckoning navigation and waypoint switching, at constant
+  propeller speed and 6 m depth (shallow enough for sea-state-5 waves to act on the hull).
+vehicle: nps_auv2
+sea: calm
+seed: 1
+time_limit: 1500.0
+timing: {dt: 0.01, control_period: 0.05, step_timeout: 5.0}
+initial:
+  position: [0.0, 0.0, 6.0]          # NED, m: on the first waypoint
+  attitude_deg: [0.0, 0.0, 12.3]     # heading along the first leg
+  velocity: [1.5, 0.0, 0.0, 0.0, 0.0, 0.0]
+  actuators: {propeller: 125.0}
+command_source:
+  type: gnc
+  duration: 1400.0
+  navigation: {source: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, stale_timeout: 1.0}
+  guidance:
+    type: gao2012_los_cte
+    waypoints: [[0, 0], [275, 60], [275, 120], [25, 120], [25, 180], [275, 180], [275, 240], [25, 240]]
+    switching: {rule: radius, threshold: 10.0}
+    los_enter_deg: 40.0
+    los_exit_deg: 30.0
+    lookahead: 15.0
+  heading: {type: gao2012_smc, lam: 0.1, eta1: 0.05, phi1: 0.05, lam2: 0.4, eta2: 0.1, phi2: 0.05}
+  depth: {type: pd, depth: 6.0}
+  # The paper's n = 5 r/s would give only 0.38 m/s with the Healey & Lienard propeller
+  # (u = 0.012 n, n in rad/s); 125 rad/s (≈ 20 r/s) gives the model's design speed, 1.5 m/s.
+  fixed: {propeller: 125.0, bow_plane_deg: 0.0}
+  safe: {propeller: 30.0}
