@@ -31,6 +31,7 @@ lint: venv
 bench: venv
 	$(PY) bench/bench_headless.py
 	$(PY) bench/bench_graph.py
+	$(PY) bench/bench_s_route.py
 
 clean:
 	rm -rf $(VENV) runs .pytest_cache

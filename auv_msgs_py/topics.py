@@ -18,7 +18,11 @@ class QosSpec:
     depth: int = 10
 
 
-STREAM = QosSpec()                                   # every sample matters (lockstep)
+#: Every sample matters. The depth is for the recorder, which is outside the lockstep chain:
+#: while it compresses a chunk it may fall seconds behind, and a shallow reliable history would
+#: overwrite samples it has not taken yet (seen: 5 steps lost mid-run at depth 10). 2000 samples
+#: are 100 s of 20 Hz steps.
+STREAM = QosSpec(depth=2000)
 LATCHED = QosSpec(transient_local=True, depth=1)     # last value for late joiners
 READY = QosSpec(depth=10)
 

@@ -36,7 +36,7 @@ STATIC: dict[str, Endpoints] = {
     ),
     'limiter': Endpoints(
         publishes=(tp.ACTUATOR_COMMAND.name, tp.LIMITER_STATUS.name),
-        subscribes=(tp.CONTROL_COMMAND.name, tp.MISSION_STATUS.name),
+        subscribes=(tp.CONTROL_COMMAND.name, tp.MISSION_STATUS.name, tp.CLOCK.name),
     ),
     'navigator': Endpoints(
         publishes=(tp.NAV_ODOM.name, tp.NAV_STATUS.name),

@@ -3,7 +3,9 @@
 * waypoints reached, in order (from the active-waypoint trace);
 * per leg, the true cross-track error (truth position against the leg, Gao eqs. (16)-(17))
   RMS and max over the leg's steady part — from ``transient`` metres after the leg's start
-  (the turn onto it) to its end;
+  (the turn onto it) to its end — and the RMS of the estimated one (navigation estimate
+  against the leg: what the controller sees and regulates; the difference is navigation
+  error);
 * time in each guidance mode; mission time;
 * dead-reckoning drift: |p̂ - p| in the horizontal at the end, as % of the true distance
   travelled.
@@ -17,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from auv_guidance.geometry import cross_track_error, distance_to_go
-from auv_guidance.route import Route
+from auv_guidance.route import Route, Segment
 
 MODE_NAMES = ('cte', 'los')
 
@@ -28,6 +30,7 @@ class LegStats:
     samples: int         # steady-part samples
     rms: float           # m (nan without steady samples)
     max: float           # m
+    nav_rms: float       # m, estimated cross-track error RMS over the estimate's steady part
 
 
 @dataclass(frozen=True)
@@ -47,7 +50,8 @@ class RouteMetrics:
                + ', '.join(f'{m} mode {v:.1f} s' for m, v in self.mode_time.items()),
                f'dead-reckoning drift {self.drift_m:.2f} m = {self.drift_percent:.2f} % of distance travelled',
                'cross-track error after the turn transient (truth): ']
-        out += [f'  leg {s.leg}: RMS {s.rms:.3f} m, max {s.max:.3f} m ({s.samples} samples)' for s in self.legs]
+        out += [f'  leg {s.leg}: RMS {s.rms:.3f} m, max {s.max:.3f} m ({s.samples} samples); '
+                f'estimate RMS {s.nav_rms:.3f} m' for s in self.legs]
         return out
 
 
@@ -71,11 +75,9 @@ def route_metrics(
     legs = []
     for i, seg in enumerate(route.segments, start=1):
         idx = np.flatnonzero(waypoint == i)
-        errs = [cross_track_error((n, e), seg) for n, e in truth_ne[idx]
-                if seg.length - distance_to_go((n, e), seg) >= transient]
-        arr = np.abs(np.array(errs))
-        legs.append(LegStats(i, len(arr), float(np.sqrt(np.mean(arr**2))) if len(arr) else math.nan,
-                             float(arr.max()) if len(arr) else math.nan))
+        arr = _steady_errors(truth_ne[idx], seg, transient)
+        est = _steady_errors(nav_ne[idx], seg, transient)
+        legs.append(LegStats(i, len(arr), _rms(arr), float(arr.max()) if len(arr) else math.nan, _rms(est)))
     steps = np.diff(truth_ne, axis=0)
     distance = float(np.hypot(steps[:, 0], steps[:, 1]).sum())
     drift = float(np.hypot(*(nav_ne[-1] - truth_ne[-1])))
@@ -89,3 +91,12 @@ def route_metrics(
         drift_percent=100.0 * drift / distance if distance > 0 else 0.0,
     )
 
+
+
+def _steady_errors(points: np.ndarray, seg: Segment, transient: float) -> np.ndarray:
+    return np.abs(np.array([cross_track_error((n, e), seg) for n, e in points
+                            if seg.length - distance_to_go((n, e), seg) >= transient]))
+
+
+def _rms(values: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(values**2))) if len(values) else math.nan

@@ -97,3 +97,41 @@ def test_cli_bad_input_exits_2_and_starts_nothing(tmp_path: Path) -> None:
     assert out.stderr.strip().startswith("auv-sim: sea: unknown sea 'storm'")
     assert 'Traceback' not in out.stderr
     assert not bag.exists()
+
+
+S_ROUTE = yaml.safe_load((Path(__file__).parents[1] / 'config/scenarios/gao2012_s_route.yaml').read_text())
+
+
+def _route_with(**changes: object) -> dict:
+    data = yaml.safe_load(yaml.safe_dump(S_ROUTE))
+    for dotted, value in changes.items():
+        keys = dotted.split('__')
+        d = data
+        for k in keys[:-1]:
+            d = d[k]
+        d[keys[-1]] = value
+    return data
+
+
+@pytest.mark.parametrize(('changes', 'message'), [
+    ({'command_source__guidance__waypoints': [[0, 0], ['nan', 1]]},
+     r'command_source\.guidance\.waypoints\[1\]\[0\]: must be a finite number'),
+    ({'command_source__guidance__waypoints': [[0, 0], [math.inf, 1]]},
+     r'command_source\.guidance\.waypoints\[1\]\[0\]: must be a finite number'),
+    ({'command_source__guidance__waypoints': [[0, 0]]}, r'waypoints: must be a list of at least two'),
+    ({'command_source__guidance__waypoints': [[0, 0], [5, 5], [5, 5]]}, r'waypoints: segment 2 .* zero length'),
+    ({'command_source__guidance__switching__threshold': 0.0}, r'switching\.threshold: must be a finite number > 0'),
+    ({'command_source__guidance__switching__rule': 'nearest'}, r'switching\.rule: must be one of radius, projection'),
+    ({'command_source__heading__eta1': -0.1}, r'command_source\.heading\.eta1: must be a finite number > 0'),
+    ({'command_source__heading__lam': 0.0}, r'command_source\.heading\.lam: must be a finite number > 0'),
+    ({'command_source__guidance__los_exit_deg': 50.0}, r'los_exit_deg: must be a finite number in \(0, 40\]'),
+    ({'command_source__fixed__propeller': 500.0}, r'fixed\.propeller: must be a finite number in \[-157\.08'),
+    ({'nodes': ['plant', 'open_loop']}, r'nodes: must be a list of plant, navigator'),
+])
+def test_bad_closed_loop_scenarios_name_the_field(tmp_path: Path, changes: dict, message: str) -> None:
+    data = _route_with(**changes)
+    if 'command_source__guidance__waypoints' in changes and ['nan', 1] in data['command_source']['guidance'][
+            'waypoints']:
+        data['command_source']['guidance']['waypoints'][1][0] = math.nan
+    with pytest.raises(ConfigError, match=message):
+        load_scenario(str(_write(tmp_path, data)))

@@ -6,7 +6,9 @@ controller drives take the scenario's ``fixed`` values) and answered once all ar
 lockstep never stalls and the result does not depend on arrival order. A non-finite part is
 rejected, counted and replaced by the held output. Once /mission/status says aborted, the
 failsafe command (``safe``: rudder and planes 0, propeller at a safe speed) replaces every
-command, and is sent at once. Saturation time per joint goes to /control/limiter_status.
+command; it is sent at once, stamped with the latest /clock, and again on every /clock tick
+(the rate limits still apply: the actuators ramp to it). Saturation time per joint goes to
+/control/limiter_status.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.context import Context
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
 from auv_msgs_py import messages as mm
@@ -45,8 +48,9 @@ class LimiterNode(ScenarioNode):
         self._status = self.publisher(tp.LIMITER_STATUS)
         self.subscription(tp.CONTROL_COMMAND, self._on_command)
         self.subscription(tp.MISSION_STATUS, self._on_mission)
+        self.subscription(tp.CLOCK, self._on_clock)
         self.failsafe = False
-        self._last_ns = 0
+        self._now_ns = 0
         self._n = 0
 
     def _on_command(self, msg: JointState) -> None:
@@ -71,7 +75,6 @@ class LimiterNode(ScenarioNode):
             command = list(self._safe)
         out = self.limiter(t_ns / 1e9, command if command is not None else (math.nan,))
         self._out.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fins, out))
-        self._last_ns = t_ns
         self._n += 1
         if self._n % STATUS_EVERY == 0:
             self._publish_status()
@@ -81,7 +84,12 @@ class LimiterNode(ScenarioNode):
             self.failsafe = True
             self.get_logger().error(f'mission aborted ({mm.status_values(msg).get("reason", "")}): failsafe command')
             if self._safe is not None:
-                self._answer(self._last_ns, list(self._safe))
+                self._answer(self._now_ns, list(self._safe))
+
+    def _on_clock(self, msg: Clock) -> None:
+        self._now_ns = mm.to_ns(msg.clock)
+        if self.failsafe and self._safe is not None:
+            self._answer(self._now_ns, list(self._safe))
 
     def _publish_status(self) -> None:
         values: dict[str, object] = {'rejected': self.limiter.rejected, 'failsafe': self.failsafe}

@@ -1,0 +1,40 @@
+"""gao2012_s_route real-time factors: headless, in-process lockstep, multi-process launcher.
+
+Targets: headless ≥ 400x, in-process ≥ 50x, multi-process ≥ 20x for the whole launcher run
+(start-up and shutdown included). Ratios from this one run; the machines are noisy.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from auv_sim.headless import run_headless
+from auv_sim.launcher import RunOptions, run_in_process
+from auv_sim.scenario import load_scenario
+
+
+def main() -> None:
+    sc = load_scenario('gao2012_s_route')
+    start = time.perf_counter()
+    res = run_headless(sc)
+    wall = time.perf_counter() - start
+    sim = res.t[-1]
+    print(f'headless      gao2012_s_route: {sim / wall:6.1f}x real time ({sim:.0f} s sim in {wall:.1f} s)')
+    with tempfile.TemporaryDirectory() as tmp:
+        r = run_in_process(sc, RunOptions('gao2012_s_route', None, None, 'lockstep', Path(tmp) / 'a', True,
+                                          quiet=True))
+        print(f'in-process    gao2012_s_route: {r.real_time_factor:6.1f}x real time (stepping only, 9 nodes)')
+        start = time.monotonic()
+        subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'run', 'gao2012_s_route', '--bag',
+                        str(Path(tmp) / 'b'), '--quiet'], check=True, capture_output=True)
+        wall = time.monotonic() - start
+        print(f'multi-process gao2012_s_route: {sim / wall:6.1f}x real time ({sim:.0f} s sim in {wall:.1f} s wall, '
+              f'start-up and shutdown included)')
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,132 @@
+"""The closed-loop node graph: S-route in-process against headless, and the nav-loss failsafe."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import rclpy
+import yaml
+from diagnostic_msgs.msg import DiagnosticStatus
+from nav_msgs.msg import Odometry
+from rclpy.context import Context
+from rclpy.experimental import EventsExecutor
+from rclpy.signals import SignalHandlerOptions
+from sensor_msgs.msg import JointState
+
+from auv_msgs_py import messages as mm
+from auv_msgs_py import topics as tp
+from auv_msgs_py.qos import to_rclpy
+from auv_sim.headless import headless_route_metrics, run_headless
+from auv_sim.launcher import RunOptions, run_in_process
+from auv_sim.nodes.registry import NODE_CLASSES
+from auv_sim.replay import bag_route_metrics, read_route_trace
+from auv_sim.scenario import load_scenario
+
+pytestmark = pytest.mark.graph
+S_ROUTE = Path(__file__).resolve().parents[1] / 'config' / 'scenarios' / 'gao2012_s_route.yaml'
+
+
+@pytest.mark.slow
+def test_s_route_in_process_equals_headless(tmp_path: Path) -> None:
+    scenario = load_scenario('gao2012_s_route')
+    bag = tmp_path / 'bag'
+    result = run_in_process(scenario, RunOptions('gao2012_s_route', None, None, 'lockstep', bag, True, quiet=True))
+    assert result.ok, result.reason
+    assert result.plant['timeouts'] == '0'
+    trace = read_route_trace(bag)
+    res = run_headless(scenario)
+    m = len(res.guidance.waypoint)
+    assert len(trace.t) == m
+    np.testing.assert_allclose(trace.truth_ne, res.x[:m, 6:8], rtol=0, atol=1e-6)
+    np.testing.assert_array_equal(trace.waypoint, res.guidance.waypoint)
+    from_bag, headless = bag_route_metrics(bag, scenario), headless_route_metrics(res, scenario)
+    assert from_bag.reached == headless.reached == (1, 2, 3, 4, 5, 6, 7)
+    assert max(leg.max for leg in from_bag.legs) < 1.2
+    assert from_bag.legs[2].rms == pytest.approx(headless.legs[2].rms, abs=1e-6)
+
+
+def _short_route(tmp_path: Path) -> Path:
+    data = yaml.safe_load(S_ROUTE.read_text())
+    data['timing']['step_timeout'] = 0.2
+    data['nodes'] = ['plant', 'guidance', 'heading_controller', 'depth_controller', 'limiter']
+    data['command_source']['navigation']['stale_timeout'] = 0.5
+    path = tmp_path / 'route.yaml'
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_stale_navigation_aborts_the_mission_and_commands_the_failsafe(tmp_path: Path) -> None:
+    """A stand-in navigator relays truth for 2 s (one NaN message at t = 1 s), then falls silent."""
+    path = _short_route(tmp_path)
+    context = Context()
+    rclpy.init(context=context, domain_id=78, signal_handler_options=SignalHandlerOptions.NO)
+    executor = EventsExecutor(context=context)
+    kinds = ('plant', 'guidance', 'heading_controller', 'depth_controller', 'limiter')
+    nodes = {k: NODE_CLASSES[k](context, {'scenario': str(path), 'use_sim_time': k != 'plant'}) for k in kinds}
+    probe = rclpy.create_node('probe', context=context)
+    nav = probe.create_publisher(Odometry, tp.NAV_ODOM.name, to_rclpy(tp.NAV_ODOM.qos))
+    mission: list[DiagnosticStatus] = []
+    commands: list[JointState] = []
+
+    def relay(msg: Odometry) -> None:
+        t = mm.to_ns(msg.header.stamp)
+        if t == 1_000_000_000:
+            bad = mm.odometry(t, [math.nan] * 12)
+            nav.publish(bad)
+        elif t <= 2_000_000_000:
+            nav.publish(msg)
+
+    probe.create_subscription(Odometry, tp.TRUTH_ODOM.name, relay, to_rclpy(tp.TRUTH_ODOM.qos))
+    probe.create_subscription(DiagnosticStatus, tp.MISSION_STATUS.name, mission.append, to_rclpy(tp.MISSION_STATUS.qos))
+    probe.create_subscription(JointState, tp.ACTUATOR_COMMAND.name, commands.append,
+                              to_rclpy(tp.ACTUATOR_COMMAND.qos))
+    try:
+        for n in (*nodes.values(), probe):
+            executor.add_node(n)
+        def over() -> bool:
+            return (nodes['plant'].state == 'stopped' and bool(mission) and mission[-1].message == tp.ABORTED
+                    and nodes['limiter'].failsafe and len(commands) >= 2
+                    and mm.to_ns(commands[-1].header.stamp) > 2_000_000_000)
+
+        deadline = time.monotonic() + 60.0
+        while not over() and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        assert over()
+        assert '/nav/odom stale' in mm.status_values(mission[-1])['reason']
+        assert nodes['guidance'].rejected == 1 and nodes['heading_controller'].rejected == 1
+        assert nodes['limiter'].failsafe
+        before, last = mm.command_from_joint_state(commands[-2], nodes['limiter'].joint_names,
+                                                   nodes['limiter'].joint_fins, [0.0] * 4), \
+            mm.command_from_joint_state(commands[-1], nodes['limiter'].joint_names,
+                                        nodes['limiter'].joint_fins, [0.0] * 4)
+        elapsed = (mm.to_ns(commands[-1].header.stamp) - mm.to_ns(commands[-2].header.stamp)) / 1e9
+        assert elapsed > 0.5                                             # the steps without nav
+        assert last[3] == pytest.approx(max(30.0, before[3] - 50.0 * elapsed))  # ramps to the safe 30 rad/s
+        assert abs(last[0]) == pytest.approx(max(0.0, abs(before[0]) - math.radians(20.0) * elapsed))
+    finally:
+        executor.shutdown()
+        for n in (*nodes.values(), probe):
+            n.destroy_node()
+        rclpy.shutdown(context=context)
+
+
+@pytest.mark.slow
+def test_s_route_multi_process_in_current(tmp_path: Path) -> None:
+    """`auv-sim run gao2012_s_route --sea current`: every node its own process, recorded."""
+    bag = tmp_path / 'run'
+    out = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'run', 'gao2012_s_route', '--sea', 'current',
+                          '--bag', str(bag), '--quiet'], capture_output=True, text=True, timeout=600, check=False)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert 'timed out 0' in out.stdout
+    assert 'waypoints reached in order: [1, 2, 3, 4, 5, 6, 7]' in out.stdout
+    headless = headless_route_metrics(run_headless(load_scenario('gao2012_s_route', sea='current')),
+                                      load_scenario('gao2012_s_route', sea='current'))
+    from_bag = bag_route_metrics(bag, load_scenario('gao2012_s_route', sea='current'))
+    assert [leg.samples for leg in from_bag.legs] == [leg.samples for leg in headless.legs]
+    assert [leg.rms for leg in from_bag.legs] == pytest.approx([leg.rms for leg in headless.legs], abs=1e-6)

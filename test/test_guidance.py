@@ -1,0 +1,86 @@
+"""Route geometry, waypoint switching and mode selection (Gao et al. 2012 eqs. (11)-(17), (27), (31))."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from auv_guidance.geometry import cross_track_error, distance_to_go, heading_error, los_heading, los_point
+from auv_guidance.los_cte import GuidanceParams, LosCteGuidance, Mode
+from auv_guidance.route import Route
+from auv_guidance.switching import SwitchParams, SwitchRule, reached
+
+NORTH = Route.from_points([(0.0, 0.0), (100.0, 0.0)]).segments[0]
+EAST = Route.from_points([(0.0, 0.0), (0.0, 100.0)]).segments[0]
+
+
+def test_segment_length_and_heading() -> None:
+    seg = Route.from_points([(0.0, 0.0), (275.0, 60.0)]).segments[0]
+    assert seg.length == pytest.approx(math.hypot(275.0, 60.0))
+    assert math.degrees(seg.heading) == pytest.approx(12.308, abs=1e-3)
+    assert math.degrees(EAST.heading) == pytest.approx(90.0)
+
+
+@pytest.mark.parametrize(('pos', 'e'), [((50.0, 3.0), 3.0), ((50.0, -2.0), -2.0), ((120.0, 1.5), 1.5)])
+def test_cross_track_error_is_positive_to_starboard(pos: tuple[float, float], e: float) -> None:
+    assert cross_track_error(pos, NORTH) == pytest.approx(e, abs=1e-12)
+
+
+def test_cross_track_error_matches_the_path_frame_formula() -> None:
+    seg = Route.from_points([(10.0, -5.0), (-40.0, 70.0)]).segments[0]
+    for pos in [(0.0, 0.0), (-30.0, 20.0), (25.0, 90.0)]:
+        expected = -(pos[0] - 10.0) * math.sin(seg.heading) + (pos[1] + 5.0) * math.cos(seg.heading)
+        assert cross_track_error(pos, seg) == pytest.approx(expected, abs=1e-9)
+
+
+def test_distance_to_go_is_the_projection() -> None:
+    assert distance_to_go((30.0, 7.0), NORTH) == pytest.approx(70.0)
+    assert distance_to_go((130.0, -7.0), NORTH) == pytest.approx(-30.0)  # past the waypoint
+
+
+def test_heading_error_wraps_at_180_degrees() -> None:
+    south = Route.from_points([(0.0, 0.0), (-10.0, 0.0)]).segments[0]  # ψ_i = 180°
+    assert math.degrees(heading_error(math.radians(-170.0), 0.0, south)) == pytest.approx(10.0)
+    assert math.degrees(heading_error(math.radians(170.0), 0.0, south)) == pytest.approx(-10.0)
+    assert math.degrees(heading_error(math.radians(80.0), math.radians(15.0), EAST)) == pytest.approx(5.0)
+    assert heading_error(0.0, 0.0, south) == pytest.approx(math.pi)  # (-180°, 180°]
+
+
+def test_los_point_is_ahead_on_the_line() -> None:
+    assert los_point((40.0, 5.0), NORTH, 15.0) == pytest.approx((55.0, 0.0))
+    assert math.degrees(los_heading((40.0, 5.0), (55.0, 0.0))) == pytest.approx(-math.degrees(math.atan2(5, 15)))
+
+
+def test_both_switching_rules() -> None:
+    radius = SwitchParams(SwitchRule.RADIUS, 10.0)
+    projection = SwitchParams(SwitchRule.PROJECTION, 10.0)
+    assert reached(radius, (92.0, 5.0), NORTH)            # 9.4 m from the point
+    assert not reached(radius, (95.0, 12.0), NORTH)       # wide of the circle...
+    assert reached(projection, (95.0, 12.0), NORTH)       # ...but within ρ along the track
+    assert not reached(projection, (89.0, 0.0), NORTH)
+
+
+@pytest.mark.parametrize('bad', [[(0.0, 0.0)], [(0.0, 0.0), (0.0, 0.0)], [(0.0, 0.0), (math.nan, 1.0)]])
+def test_bad_routes_are_refused(bad: list[tuple[float, float]]) -> None:
+    with pytest.raises(ValueError, match=r'waypoint|segment'):
+        Route.from_points(bad)
+
+
+def _state(n: float, e: float, psi_deg: float) -> list[float]:
+    return [1.5, 0.0, 0.0, 0.0, 0.0, 0.0, n, e, 5.0, 0.0, 0.0, math.radians(psi_deg)]
+
+
+def test_mode_hysteresis_and_waypoint_sequence() -> None:
+    route = Route.from_points([(0.0, 0.0), (100.0, 0.0), (100.0, 100.0)])
+    g = LosCteGuidance(GuidanceParams(route, SwitchParams(SwitchRule.RADIUS, 5.0)))
+    assert g.update(_state(10.0, 0.0, 39.0)).mode is Mode.CTE
+    out = g.update(_state(10.0, 0.0, 41.0))
+    assert out.mode is Mode.LOS and out.desired_heading == pytest.approx(math.atan2(0.0, 15.0))
+    assert g.update(_state(10.0, 0.0, 35.0)).mode is Mode.LOS   # inside the band: stays
+    assert g.update(_state(10.0, 0.0, 29.0)).mode is Mode.CTE
+    out = g.update(_state(97.0, 1.0, 0.0))                        # inside R_w of waypoint 1
+    assert out.waypoint == 2 and out.mode is Mode.LOS              # 90° turn ahead: LOS
+    assert out.heading_error == pytest.approx(-math.pi / 2)
+    assert g.update(_state(100.0, 97.0, 90.0)).complete
+    assert g.reached_at == [4, 5]
