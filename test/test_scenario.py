@@ -22,8 +22,9 @@ def _write(tmp_path: Path, data: object, name: str = 's.yaml') -> Path:
     return path
 
 
-def _with(**changes: object) -> dict:
-    data = yaml.safe_load(yaml.safe_dump(BASE))
+def _with(base: dict | None = None, **changes: object) -> dict:
+    """A deep copy of ``base`` (default the turning circle) with ``a__b__c=value`` changes."""
+    data = yaml.safe_load(yaml.safe_dump(BASE if base is None else base))
     for dotted, value in changes.items():
         keys = dotted.split('__')
         d = data
@@ -102,17 +103,6 @@ def test_cli_bad_input_exits_2_and_starts_nothing(tmp_path: Path) -> None:
 S_ROUTE = yaml.safe_load((Path(__file__).parents[1] / 'config/scenarios/gao2012_s_route.yaml').read_text())
 
 
-def _route_with(**changes: object) -> dict:
-    data = yaml.safe_load(yaml.safe_dump(S_ROUTE))
-    for dotted, value in changes.items():
-        keys = dotted.split('__')
-        d = data
-        for k in keys[:-1]:
-            d = d[k]
-        d[keys[-1]] = value
-    return data
-
-
 @pytest.mark.parametrize(('changes', 'message'), [
     ({'command_source__guidance__waypoints': [[0, 0], ['nan', 1]]},
      r'command_source\.guidance\.waypoints\[1\]\[0\]: must be a finite number'),
@@ -129,7 +119,7 @@ def _route_with(**changes: object) -> dict:
     ({'nodes': ['plant', 'open_loop']}, r'nodes: must be a list of plant, navigator'),
 ])
 def test_bad_closed_loop_scenarios_name_the_field(tmp_path: Path, changes: dict, message: str) -> None:
-    data = _route_with(**changes)
+    data = _with(S_ROUTE, **changes)
     if 'command_source__guidance__waypoints' in changes and ['nan', 1] in data['command_source']['guidance'][
             'waypoints']:
         data['command_source']['guidance']['waypoints'][1][0] = math.nan
