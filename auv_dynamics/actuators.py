@@ -17,12 +17,12 @@ from auv_dynamics.vehicle import ActuatorSpec
 class ActuatorBank:
     """Positions of all actuators of one vehicle, in the vehicle's joint order."""
 
-    __slots__ = ('_gain', '_joints', '_max', 'positions')
+    __slots__ = ('_joints', '_max', 'positions')
 
     def __init__(self, specs: Sequence[ActuatorSpec], dt: float) -> None:
-        self._gain = [1.0 - math.exp(-dt / s.time_constant) for s in specs]
         self._max = [s.hard_limits.amplitude for s in specs]
-        self._joints = list(zip(self._gain, self._max, [s.hard_limits.rate * dt for s in specs], strict=True))
+        #: per joint: the exact first-order gain 1 - e^{-dt/τ} and the largest step |Δx| = ẋ_max dt
+        self._joints = [(1.0 - math.exp(-dt / s.time_constant), s.hard_limits.rate * dt) for s in specs]
         self.positions: list[float] = [0.0] * len(specs)
 
     def reset(self, positions: Sequence[float]) -> None:
@@ -40,7 +40,7 @@ class ActuatorBank:
         the rate needs clipping here.
         """
         out = []
-        for c, x, (gain, _, dmax) in zip(target, self.positions, self._joints, strict=True):
+        for c, x, (gain, dmax) in zip(target, self.positions, self._joints, strict=True):
             dx = (c - x) * gain
             if dx > dmax:
                 dx = dmax

@@ -29,7 +29,7 @@ from auv_control.depth_pd import DepthPdParams
 from auv_control.heading_smc import HeadingSmcParams
 from auv_control.yaw_model import YawModel
 from auv_dynamics.plant import InitialState
-from auv_dynamics.vehicle import ActuatorKind, VehicleParams
+from auv_dynamics.vehicle import ActuatorKind, ActuatorSpec, VehicleParams
 from auv_guidance.dead_reckoning import DeadReckoningParams
 from auv_guidance.los_cte import GuidanceParams
 from auv_guidance.route import Route
@@ -63,12 +63,13 @@ class GncConfig:
     safe: tuple[float, ...]                # failsafe command, vehicle joint order
 
 
-def _joint_values(f: Fields, vehicle: VehicleParams, allowed: tuple[str, ...]) -> dict[str, float]:
-    keys = {}
-    for spec in vehicle.actuators:
-        if spec.name in allowed:
-            keys[f'{spec.name}_deg' if spec.kind is ActuatorKind.FIN else spec.name] = spec
-    f.only(keys)
+def joint_keys(vehicle: VehicleParams, names: tuple[str, ...]) -> dict[str, ActuatorSpec]:
+    """YAML key → actuator for the joints ``names``: ``<fin>_deg`` (degrees) or ``<thruster>`` (rad/s)."""
+    return {f'{s.name}_deg' if s.kind is ActuatorKind.FIN else s.name: s for s in vehicle.actuators if s.name in names}
+
+
+def joint_values(f: Fields, keys: Mapping[str, ActuatorSpec]) -> dict[str, float]:
+    """Joint name → command (rad, rad/s) for the ``keys`` present in ``f``, within the command limits."""
     out = {}
     for key, spec in keys.items():
         if not f.has(key):
@@ -79,6 +80,12 @@ def _joint_values(f: Fields, vehicle: VehicleParams, allowed: tuple[str, ...]) -
         else:
             out[spec.name] = f.number(key, low=-lim, high=lim)
     return out
+
+
+def _joint_values(f: Fields, vehicle: VehicleParams, allowed: tuple[str, ...]) -> dict[str, float]:
+    keys = joint_keys(vehicle, allowed)
+    f.only(keys)
+    return joint_values(f, keys)
 
 
 def _route(f: Fields) -> Route:
@@ -111,7 +118,6 @@ def _guidance(f: Fields) -> GuidanceParams:
 
 def _heading(f: Fields, vehicle: VehicleParams) -> HeadingSmcParams:
     f.only(('type', 'lam', 'eta1', 'phi1', 'lam2', 'eta2', 'phi2', 'singular_cos'))
-    f.string('type', choices=HEADING_TYPES)
     d = HeadingSmcParams(YawModel.from_vehicle(vehicle))
     return HeadingSmcParams(
         d.model,
@@ -123,7 +129,6 @@ def _heading(f: Fields, vehicle: VehicleParams) -> HeadingSmcParams:
 
 def _depth(f: Fields) -> DepthPdParams:
     f.only(('type', 'depth', 'k_z', 'max_pitch_deg', 'k_theta', 'k_q'))
-    f.string('type', choices=DEPTH_TYPES)
     d = DepthPdParams(0.0)
     return DepthPdParams(
         depth=f.number('depth', low=0.0),
@@ -153,7 +158,9 @@ def parse_gnc(f: Fields, vehicle: VehicleParams, initial: InitialState, time_lim
         ),
         stale_timeout=nf.positive('stale_timeout', 1.0),
     )
-    driven = {'heading_controller': HEADING_TYPES['gao2012_smc'], 'depth_controller': DEPTH_TYPES['pd']}
+    heading, depth = f.sub('heading'), f.sub('depth')
+    driven = {'heading_controller': HEADING_TYPES[heading.string('type', choices=HEADING_TYPES)],
+              'depth_controller': DEPTH_TYPES[depth.string('type', choices=DEPTH_TYPES)]}
     driven_joints = {j for joints in driven.values() for j in joints}
     undriven = tuple(n for n in vehicle.actuator_names if n not in driven_joints)
     fixed = dict.fromkeys(undriven, 0.0)
@@ -163,8 +170,8 @@ def parse_gnc(f: Fields, vehicle: VehicleParams, initial: InitialState, time_lim
         duration=duration,
         navigation=nav,
         guidance=_guidance(f.sub('guidance')),
-        heading=_heading(f.sub('heading'), vehicle),
-        depth=_depth(f.sub('depth')),
+        heading=_heading(heading, vehicle),
+        depth=_depth(depth),
         driven=driven,
         fixed=fixed,
         safe=tuple(safe_values.get(n, 0.0) for n in vehicle.actuator_names),

@@ -15,12 +15,9 @@ import numpy as np
 
 from auv_control.limiter import SaturationRateLimiter
 from auv_dynamics.world import World, WorldConfig
-from auv_guidance.los_cte import Mode
 from auv_sim.autopilot import Autopilot
-from auv_sim.metrics import RouteMetrics, route_metrics
+from auv_sim.metrics import MODE_NAMES, RouteMetrics, route_metrics
 from auv_sim.scenario import Scenario
-
-MODE_CODES = {Mode.CTE: 0, Mode.LOS: 1}
 
 
 def world_config(scenario: Scenario) -> WorldConfig:
@@ -48,12 +45,11 @@ def make_limiter(scenario: Scenario) -> SaturationRateLimiter:
 class GuidanceTrace:
     """Closed-loop extras per guided control step (every step but the one that completes
     the mission, which has no guidance output — as in a bag): estimate, active waypoint,
-    mode code, e."""
+    mode code (index in ``MODE_NAMES``)."""
 
     nav: np.ndarray
     waypoint: np.ndarray
     mode: np.ndarray
-    cross_track_error: np.ndarray
     reached_at: tuple[int, ...]
 
 
@@ -87,7 +83,6 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
     nav = np.empty((steps + 1, 12))
     waypoint = np.zeros(steps + 1, dtype=np.int32)
     mode = np.zeros(steps + 1, dtype=np.int8)
-    cte = np.empty(steps + 1)
     complete = False
     k = 0
     for k in range(steps + 1):
@@ -100,8 +95,7 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
             out = autopilot(sample, world.plant.x)
             nav[k] = out.nav
             waypoint[k] = out.guidance.waypoint
-            mode[k] = MODE_CODES[out.guidance.mode]
-            cte[k] = out.guidance.cross_track_error
+            mode[k] = MODE_NAMES.index(out.guidance.mode)
             if out.command is None:
                 complete = True
                 break
@@ -120,7 +114,7 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
     trace = None
     if autopilot is not None:
         m = k if complete else n
-        trace = GuidanceTrace(nav[:m], waypoint[:m], mode[:m], cte[:m], tuple(autopilot.guidance.reached_at))
+        trace = GuidanceTrace(nav[:m], waypoint[:m], mode[:m], tuple(autopilot.guidance.reached_at))
     return HeadlessResult(t[:n], x[:n], act[:n], cmd[:n], limiter, complete, trace)
 
 

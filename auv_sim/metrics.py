@@ -19,9 +19,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from auv_guidance.geometry import cross_track_error, distance_to_go
+from auv_guidance.los_cte import Mode
 from auv_guidance.route import Route, Segment
 
-MODE_NAMES = ('cte', 'los')
+#: guidance modes in the order of their integer codes
+MODE_NAMES = tuple(m.value for m in Mode)
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ from auv_dynamics.sensors import NoiseParams, SensorParams
 from auv_dynamics.vehicle import ActuatorKind, ActuatorSpec, Limits, RigidBody, VehicleParams
 from auv_dynamics.waves import WaveParams
 from auv_sim.errors import ConfigError
-from auv_sim.gnc_config import GncConfig, parse_gnc
+from auv_sim.gnc_config import GncConfig, joint_keys, joint_values, parse_gnc
 from auv_sim.schema import Fields
 
 NODE_KINDS = ('plant', 'open_loop', 'navigator', 'guidance', 'heading_controller', 'depth_controller', 'limiter',
@@ -286,14 +286,10 @@ def _initial(f: Fields, vehicle: VehicleParams) -> InitialState:
     f.only(('position', 'attitude_deg', 'velocity', 'actuators'))
     att = f.vector('attitude_deg', 3, [0.0, 0.0, 0.0])
     acts = f.sub('actuators', {})
-    acts.only(vehicle.actuator_names)
-    positions = []
-    for spec in vehicle.actuators:
-        lim = spec.limits.amplitude
-        if spec.kind is ActuatorKind.FIN:
-            positions.append(math.radians(acts.number(spec.name, 0.0, low=-math.degrees(lim), high=math.degrees(lim))))
-        else:
-            positions.append(acts.number(spec.name, 0.0, low=-lim, high=lim))
+    keys = joint_keys(vehicle, vehicle.actuator_names)
+    acts.only(keys)
+    values = joint_values(acts, keys)
+    positions = [values.get(name, 0.0) for name in vehicle.actuator_names]
     pos = f.vector('position', 3, [0.0, 0.0, 0.0])
     if pos[2] < 0.0:
         raise f.error('position', f'depth (third, NED down) must be >= 0, got {pos[2]:g}')
@@ -313,9 +309,7 @@ def _open_loop(f: Fields, vehicle: VehicleParams, time_limit: float) -> OpenLoop
     table = f.raw('table')
     if not isinstance(table, list) or not table:
         raise f.error('table', 'must be a non-empty list of {t: s, <joint>[_deg]: value}')
-    keys = {}
-    for spec in vehicle.actuators:
-        keys[f'{spec.name}_deg' if spec.kind is ActuatorKind.FIN else spec.name] = spec
+    keys = joint_keys(vehicle, vehicle.actuator_names)
     rows: list[tuple[float, dict[str, float]]] = []
     last_t = -math.inf
     for i, row in enumerate(table):
@@ -327,17 +321,7 @@ def _open_loop(f: Fields, vehicle: VehicleParams, time_limit: float) -> OpenLoop
         if i == 0 and t != 0.0:
             raise rf.error('t', f'first row must start at 0, got {t:g}')
         last_t = t
-        values: dict[str, float] = {}
-        for key, spec in keys.items():
-            if not rf.has(key):
-                continue
-            lim = spec.limits.amplitude
-            if spec.kind is ActuatorKind.FIN:
-                deg = math.degrees(lim)
-                values[spec.name] = math.radians(rf.number(key, low=-deg, high=deg))
-            else:
-                values[spec.name] = rf.number(key, low=-lim, high=lim)
-        rows.append((t, values))
+        rows.append((t, joint_values(rf, keys)))
     return OpenLoopTable.from_rows(vehicle.actuator_names, rows, duration)
 
 

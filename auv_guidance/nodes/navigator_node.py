@@ -41,8 +41,9 @@ class NavigatorNode(ScenarioNode):
         self._status = self.publisher(tp.NAV_STATUS)
         self.rejected = 0
         self._n = 0
+        self._source = gnc.navigation.source
         self.dr: DeadReckoning | None = None
-        if gnc.navigation.source == 'truth':
+        if self._source == 'truth':
             self.subscription(tp.TRUTH_ODOM, self._on_truth)
         else:
             self.dr = DeadReckoning(gnc.navigation.dead_reckoning, sc.timing.control_period)
@@ -81,8 +82,7 @@ class NavigatorNode(ScenarioNode):
             self._publish_status()
 
     def _publish_status(self) -> None:
-        values: dict[str, object] = {'source': self.scenario.gnc.navigation.source if self.scenario.gnc else '',
-                                     'rejected': self.rejected}
+        values: dict[str, object] = {'source': self._source, 'rejected': self.rejected}
         if self.dr is not None:
             values['distance'] = f'{self.dr.distance:.2f}'
             values['sigma'] = f'{self.dr.sigma:.3f}'
