@@ -1,10 +1,22 @@
 """auv_gnc: ament_python package (colcon build → `ros2 run auv_gnc <node>`) and pip-installable."""
 
+import sys
 from pathlib import Path
 
 from setuptools import find_packages, setup
 
 PACKAGE = 'auv_gnc'
+PACKAGES = ('auv_msgs_py', 'auv_dynamics', 'auv_guidance', 'auv_control', 'auv_pipeline', 'auv_config', 'auv_ros',
+            'auv_bag', 'auv_analysis', 'auv_sim')
+
+
+def _node_scripts() -> list[str]:
+    """``<kind> = <module>:<main>`` from the node-kind table (``auv_msgs_py/node_kinds.py``: standard
+    library only, so it loads from the source tree before anything is installed)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from auv_msgs_py.node_kinds import console_scripts
+
+    return console_scripts()
 CONFIG = [str(p) for p in Path('config').rglob('*.yaml')]
 
 
@@ -23,26 +35,15 @@ def _data_files() -> list[tuple[str, list[str]]]:
 setup(
     name=PACKAGE,
     version='0.1.0',
-    packages=find_packages(include=['auv_dynamics*', 'auv_guidance*', 'auv_control*', 'auv_msgs_py*', 'auv_sim*',
-                                    'auv_analysis*']),
+    packages=find_packages(include=[f'{p}*' for p in PACKAGES]),
     data_files=_data_files(),
-    install_requires=['setuptools', 'numpy', 'scipy', 'pyyaml', 'mcap', 'rosbags'],
+    install_requires=['setuptools', 'numpy', 'pyyaml', 'mcap', 'rosbags', 'matplotlib'],
     zip_safe=True,
-    python_requires='>=3.10',
+    python_requires='>=3.11',
     description='AUV simulation and the GNC of four published papers on ROS 2 Jazzy.',
     license='Apache-2.0',
     tests_require=['pytest'],
     entry_points={
-        'console_scripts': [
-            'auv-sim = auv_sim.cli:main',
-            'plant = auv_dynamics.nodes.plant_node:main',
-            'open_loop = auv_control.nodes.open_loop_node:main',
-            'navigator = auv_guidance.nodes.navigator_node:main',
-            'guidance = auv_guidance.nodes.guidance_node:main',
-            'heading_controller = auv_control.nodes.heading_controller_node:main',
-            'depth_controller = auv_control.nodes.depth_controller_node:main',
-            'limiter = auv_control.nodes.limiter_node:main',
-            'recorder = auv_sim.nodes.recorder_node:main',
-        ],
+        'console_scripts': ['auv-sim = auv_sim.cli:main', *_node_scripts()],
     },
 )

@@ -20,12 +20,12 @@ from typing import Any
 
 import numpy as np
 
-from auv_analysis.bag import GUIDANCE_COLUMNS, BagRecord
 from auv_analysis.depth_metrics import DepthMetrics
 from auv_analysis.trace import ClosedLoopTrace, RunMetrics, trace_metrics
-from auv_guidance.depth_profile import DepthProfile
-from auv_guidance.route import Route
+from auv_bag.reader import GUIDANCE_COLUMNS, BagRecord
 from auv_msgs_py import topics as tp
+from auv_msgs_py.depth_profile import DepthProfile
+from auv_msgs_py.mission import Route
 
 _COL = {name: i for i, name in enumerate(GUIDANCE_COLUMNS)}
 _STEP_M = 0.05  # a reference jump above this between two samples is a step, not a ramp

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from auv_guidance.depth_profile import DepthProfile
+from auv_msgs_py.depth_profile import DepthProfile
 
 
 @dataclass(frozen=True)

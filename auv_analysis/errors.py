@@ -5,7 +5,3 @@ from __future__ import annotations
 
 class AnalysisError(Exception):
     """Base of every analysis error the CLI reports as one line."""
-
-
-class BagReadError(AnalysisError):
-    """The bag is missing, not a bag, or unreadable from its start."""

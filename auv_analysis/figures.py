@@ -20,8 +20,9 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from auv_analysis.analysis import Analysis
-from auv_analysis.bag import BagRecord
-from auv_analysis.route_metrics import MODE_NAMES, cross_track_series
+from auv_analysis.route_metrics import cross_track_series
+from auv_bag.reader import BagRecord
+from auv_msgs_py.types import MODE_NAMES
 
 Run = tuple[str, BagRecord, Analysis]  # label, record, analysis
 Plot = Callable[[Figure, Sequence[Run]], str | None]  # draws, or returns why it cannot

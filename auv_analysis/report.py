@@ -10,9 +10,9 @@ from pathlib import Path
 from typing import Any
 
 from auv_analysis.analysis import Analysis, analyze
-from auv_analysis.bag import read_bag
 from auv_analysis.errors import AnalysisError
 from auv_analysis.figures import FIGURES, Run, write_figures
+from auv_bag.reader import read_bag
 
 FORMATS = ('png', 'svg')
 

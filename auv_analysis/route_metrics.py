@@ -18,12 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from auv_guidance.geometry import cross_track_error, distance_to_go
-from auv_guidance.los_cte import Mode
-from auv_guidance.route import Route, Segment
-
-#: guidance modes in the order of their integer codes
-MODE_NAMES = tuple(m.value for m in Mode)
+from auv_msgs_py.mission import Route, Segment, cross_track_error, distance_to_go
+from auv_msgs_py.types import MODE_NAMES
 
 
 @dataclass(frozen=True)

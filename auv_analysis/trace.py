@@ -1,5 +1,5 @@
 """The per-step record of a closed-loop run that every metric is computed from — built from
-a headless result (``auv_sim.headless``) or read back from a bag (``auv_analysis.bag``), so
+a headless result (``auv_sim.headless``) or read back from a bag (``auv_bag.reader``), so
 the launcher's summary and a bag's analysis are one implementation."""
 
 from __future__ import annotations
@@ -10,8 +10,8 @@ import numpy as np
 
 from auv_analysis.depth_metrics import DepthMetrics, depth_metrics
 from auv_analysis.route_metrics import RouteMetrics, route_metrics
-from auv_guidance.depth_profile import DepthProfile
-from auv_guidance.route import Route
+from auv_msgs_py.depth_profile import DepthProfile
+from auv_msgs_py.mission import Route
 
 
 @dataclass(frozen=True)

@@ -14,10 +14,11 @@ SMC of Gao et al. 2012 §3.2 (``auv_control.depth_smc``) is compared with.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from auv_control.plane_command import PlaneCommand
-from auv_guidance.los_cte import GuidanceOutput
+from auv_control.control_output import ControlOutput
+from auv_msgs_py.types import GuidanceOutput
 
 
 @dataclass(frozen=True)
@@ -33,11 +34,12 @@ class DepthPdParams:
 class DepthPd:
     """Stateless stern-plane law."""
 
-    def __init__(self, params: DepthPdParams) -> None:
+    def __init__(self, params: DepthPdParams, joint: str) -> None:
         self.params = params
+        self.joint = joint
 
-    def __call__(self, x: list[float], guidance: GuidanceOutput) -> PlaneCommand:
+    def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
         """Stern plane (rad) for the navigation estimate x̂ (12-state) and the depth reference."""
         p = self.params
         theta_d = max(-p.max_pitch, min(p.max_pitch, p.k_z * (x[8] - guidance.depth)))
-        return PlaneCommand(p.k_theta * (x[10] - theta_d) + p.k_q * x[4])
+        return ControlOutput({self.joint: p.k_theta * (x[10] - theta_d) + p.k_q * x[4]})

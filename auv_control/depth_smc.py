@@ -55,25 +55,28 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from auv_control.control_output import ControlOutput
 from auv_control.diving_model import DivingModel
-from auv_control.plane_command import PlaneCommand, SlidingState
-from auv_guidance.los_cte import GuidanceOutput
+from auv_dynamics.vehicle import Limits
+from auv_msgs_py.types import GuidanceOutput, SlidingState
+
+#: Gao et al. 2012 eq. (32): |δ_s| ≤ 60°, |δ̇_s| ≤ 20°/s
+PLANE_LIMITS = Limits.symmetric(math.radians(60.0), math.radians(20.0))
 
 
 @dataclass(frozen=True)
 class DepthSmcParams:
     """Design model, closed-loop poles (1/s; one per design state: one 0, the others < 0),
     reaching gain η (m/s), nominal and largest boundary-layer thickness φ₀ ≤ φ_max (m), the
-    stern plane's limits (rad, rad/s), the control period Δt (s) and the plane's initial
-    position (rad)."""
+    stern plane's command limits (rad, rad/s), the control period Δt (s) and the plane's
+    initial position (rad)."""
 
     model: DivingModel
     poles: tuple[float, ...] = (0.0, -0.3, -0.4, -0.5)
     eta: float = 0.5
     phi0: float = 1.0
     phi_max: float = 1.0e6
-    amplitude: float = math.radians(60.0)
-    rate: float = math.radians(20.0)
+    limits: Limits = PLANE_LIMITS
     period: float = 0.05
     initial: float = 0.0
 
@@ -122,8 +125,9 @@ class DepthSmc:
     with an integral design, the depth-error integral ξ — integrated only while |σ| < φ₀, so
     that it does not wind up during the large errors of a step (conditional integration)."""
 
-    def __init__(self, params: DepthSmcParams) -> None:
+    def __init__(self, params: DepthSmcParams, joint: str) -> None:
         self.params = params
+        self.joint = joint
         self.design = SurfaceDesign.place(params.model, params.poles)
         k, h = self.design.k.tolist(), self.design.h.tolist()
         self._k, self._h = k[:4], h[:4]
@@ -131,7 +135,7 @@ class DepthSmc:
         self._xi = 0.0
         self._last = params.initial
 
-    def __call__(self, x: list[float], guidance: GuidanceOutput) -> PlaneCommand:
+    def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
         """Stern plane (rad) for the estimate x̂ (12-state) and the depth reference."""
         p, hb = self.params, self.design.hb
         (kw, kq, kt, kd), (hw, hq, ht, hd) = self._k, self._h
@@ -142,12 +146,13 @@ class DepthSmc:
         equivalent = -(kw * w + kq * q + kt * theta + kd * error + self._k_xi * self._xi) + guidance.depth_rate / hb
         reach = max(p.phi0, abs(sigma))                       # (45)
         switching = -p.eta * sigma / (hb * reach)
-        window = p.rate * p.period
-        lo, hi = max(-p.amplitude, self._last - window), min(p.amplitude, self._last + window)
+        lim = p.limits
+        lo = max(lim.low, self._last + lim.rate_low * p.period)
+        hi = min(lim.high, self._last + lim.rate_high * p.period)
         phi, feasible = _thickness(reach, switching, lo - equivalent, hi - equivalent, p.phi_max)
         command = equivalent - p.eta * sigma / (hb * phi)
         self._last = min(hi, max(lo, command))
-        return PlaneCommand(command, SlidingState(sigma, phi, equivalent, feasible))
+        return ControlOutput({self.joint: command}, SlidingState(sigma, phi, equivalent, feasible))
 
 
 def _thickness(phi_lin: float, s0: float, lo: float, hi: float, phi_max: float) -> tuple[float, bool]:

@@ -12,8 +12,9 @@ the thrust-loading ε terms vanish), with the stern plane δ_s as the single inp
 x = [w, q, θ, D]ᵀ, ẋ = A x + b δ_s. With ``integral`` the state gains ξ, the integral of the
 depth error (ξ̇ = D - D_d; Slotine & Li 1991 §7.1.3's integral sliding variable), so that a
 constant disturbance — a current's vertical component — leaves no steady depth offset.
-M_θ = -(z_G W - z_B B) is the metacentric restoring moment; the coefficients are Healey &
-Lienard's prime derivatives scaled by ½ρL^k (Fossen 2021 App. D.2), and the inertia block is
+M_θ = -(z_G W - z_B B) is the metacentric restoring moment; the coefficients come from the
+vehicle model class (``auv_dynamics.design.DivingDerivatives``; for the NPS AUV II Healey &
+Lienard's prime derivatives scaled by ½ρL^k, Fossen 2021 App. D.2), and the inertia block is
 the plant's own M_RB + M_A. Depth D is positive down (NED), so a nose-up pitch (θ > 0) at
 speed makes D decrease.
 """
@@ -24,8 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from auv_dynamics.nps_auv2 import mass_matrix
-from auv_dynamics.vehicle import VehicleParams
+from auv_dynamics.design import DivingDerivatives
 
 
 @dataclass(frozen=True)
@@ -38,18 +38,13 @@ class DivingModel:
     integral: bool = False
 
     @classmethod
-    def from_vehicle(cls, vehicle: VehicleParams, speed: float, integral: bool = False) -> DivingModel:
-        """Linearise the vehicle's vertical plane at surge speed ``speed`` (m/s)."""
-        rb = vehicle.rigid_body
-        h = vehicle.data['hydrodynamics']
-        r2, r3, r4 = (0.5 * rb.rho * rb.length**k for k in (2, 3, 4))
-        inertia = mass_matrix(vehicle)[np.ix_((2, 4), (2, 4))]
+    def from_derivatives(cls, d: DivingDerivatives, speed: float, integral: bool = False) -> DivingModel:
+        """Linearise the vertical plane at surge speed ``speed`` (m/s)."""
         u = speed
-        damping = np.array([[r2 * h['Zw'] * u, (rb.mass + r3 * h['Zq']) * u],
-                            [r3 * h['Muw'] * u, r4 * h['Muq'] * u]])
-        restoring = np.array([0.0, -(rb.r_g[2] * rb.weight - rb.r_b[2] * rb.buoyancy)])
-        plane = np.array([r2 * h['Zds'] * u * u, r3 * h['Mds'] * u * u])
-        inv = np.linalg.inv(inertia)
+        damping = np.array([[d.z_w * u, d.z_q * u], [d.m_w * u, d.m_q * u]])
+        restoring = np.array([0.0, d.m_theta])
+        plane = np.array([d.z_delta * u * u, d.m_delta * u * u])
+        inv = np.linalg.inv(d.inertia)
         a = np.zeros((4, 4))
         a[:2, :2] = inv @ damping
         a[:2, 2] = inv @ restoring

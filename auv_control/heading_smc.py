@@ -29,10 +29,12 @@ produces a positive rudder, which turns to port.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
+from auv_control.control_output import ControlOutput
 from auv_control.yaw_model import YawModel
-from auv_guidance.los_cte import GuidanceOutput, Mode
+from auv_msgs_py.types import GuidanceOutput, Mode
 
 _MIN_SPEED = 0.3  # m/s: floor on the measured speed over ground in the CTE law's divisor
 
@@ -62,15 +64,6 @@ class HeadingSmcParams:
     singular_cos: float = 0.1
 
 
-@dataclass(frozen=True)
-class HeadingCommand:
-    """Rudder command and the active sliding surface value (for logging)."""
-
-    rudder: float
-    sigma: float
-    singular: bool
-
-
 def _sat(x: float) -> float:
     return max(-1.0, min(1.0, x))
 
@@ -78,11 +71,16 @@ def _sat(x: float) -> float:
 class HeadingSmc:
     """Stateless rudder law; ``__call__`` per control step."""
 
-    def __init__(self, params: HeadingSmcParams) -> None:
+    def __init__(self, params: HeadingSmcParams, joint: str) -> None:
         self.params = params
+        self.joint = joint
 
-    def __call__(self, x: list[float], guidance: GuidanceOutput) -> HeadingCommand:
+    def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
         """Rudder for navigation estimate x̂ (12-state) and the guidance output."""
+        return ControlOutput({self.joint: self.rudder(x, guidance)})
+
+    def rudder(self, x: Sequence[float], guidance: GuidanceOutput) -> float:
+        """δ_r of eq. (26) (CTE mode) or eq. (30) (LOS mode), rad."""
         p = self.params
         u, v, r, psi = x[0], x[1], x[5], x[11]
         speed = max(math.hypot(u, v), _MIN_SPEED)
@@ -90,11 +88,11 @@ class HeadingSmc:
         if guidance.mode is Mode.LOS:
             err = math.remainder(psi - guidance.desired_heading, math.tau)
             sigma = r + p.lam2 * err
-            return HeadingCommand(-((a + p.lam2) * r + p.eta2 * math.tanh(sigma / p.phi2)) / b, sigma, False)
+            return -((a + p.lam2) * r + p.eta2 * math.tanh(sigma / p.phi2)) / b
         pt = guidance.heading_error
         c, s = math.cos(pt), math.sin(pt)
         sigma = speed * c * r + 2.0 * p.lam * speed * s + p.lam**2 * guidance.cross_track_error
         if abs(c) < p.singular_cos:
-            return HeadingCommand(0.0, sigma, True)
+            return 0.0
         drift = speed * c * (a + 2.0 * p.lam) * r - speed * s * r * r + p.lam**2 * speed * s
-        return HeadingCommand(-(p.eta1 * _sat(sigma / p.phi1) + drift) / (speed * b * c), sigma, False)
+        return -(p.eta1 * _sat(sigma / p.phi1) + drift) / (speed * b * c)

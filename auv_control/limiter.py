@@ -1,8 +1,9 @@
-"""Fin/thruster saturation-rate limiter: the last software barrier before the actuators.
+"""Saturation-rate limiter: the last software barrier before the actuators, of any kind.
 
-For each joint, a command c_k at time t_k is limited to the amplitude |y| ≤ y_max and to
-the rate |y_k - y_{k-1}| ≤ ẏ_max (t_k - t_{k-1}) relative to the previous *output*
-(a discrete rate limiter, e.g. Fossen 2021 §9.5 "actuator saturation"). It counts, per
+For each joint, a command c_k at time t_k is limited to its amplitude window
+y_min ≤ y ≤ y_max and to its rate window ẏ_min Δt ≤ y_k - y_{k-1} ≤ ẏ_max Δt, Δt = t_k - t_{k-1},
+relative to the previous *output* (a discrete rate limiter, e.g. Fossen 2021 §9.5 "actuator
+saturation"); the windows may be asymmetric (a buoyancy engine that pumps out slower than in). It counts, per
 joint, the time the output spent amplitude- or rate-limited. The plant enforces the
 vehicle's hard limits again, so nothing exceeds them even if this stage is bypassed.
 """
@@ -46,8 +47,7 @@ class SaturationRateLimiter:
 
     def __post_init__(self) -> None:
         self.stats = [SaturationStats() for _ in self.limits]
-        self._last = [max(-lim.amplitude, min(lim.amplitude, x))
-                      for x, lim in zip(self.initial, self.limits, strict=True)]
+        self._last = [max(lim.low, min(lim.high, x)) for x, lim in zip(self.initial, self.limits, strict=True)]
 
     @property
     def output(self) -> tuple[float, ...]:
@@ -66,13 +66,17 @@ class SaturationRateLimiter:
             self.rejected += 1
             return self.output
         for i, (c, lim, st) in enumerate(zip(command, self.limits, self.stats, strict=True)):
-            y = max(-lim.amplitude, min(lim.amplitude, c))
+            y = max(lim.low, min(lim.high, c))
             amp_sat = y != c
             prev = self._last[i]
-            step = lim.rate * dt
-            rate_sat = abs(y - prev) > step
-            if rate_sat:
-                y = prev + math.copysign(step, y - prev)
+            up, down = lim.rate_high * dt, lim.rate_low * dt
+            rate_sat = True
+            if y - prev > up:
+                y = prev + up
+            elif y - prev < down:
+                y = prev + down
+            else:
+                rate_sat = False
             self._last[i] = y
             st.total_time += dt
             if amp_sat:

@@ -6,8 +6,9 @@ Lienard 1993 §V, steering subsystem):
     (I_z - N_ṙ) ṙ = N_r U r + N_δ U² δ_r   ⇒   ṙ = a(U) r + b(U) δ_r,
     a(U) = a_1 U,  b(U) = b_2 U²,
 
-with N_r = ½ρL⁴ N_r', N_ṙ = ½ρL⁵ N_ṙ', N_δ = ½ρL³ N_δ' (prime system, Fossen 2021
-App. D.2). For NPS AUV II at 1.5 m/s: a ≈ -0.47 s⁻¹, b ≈ -0.107 s⁻² (a positive rudder
+from the vehicle model class's yaw derivatives (``auv_dynamics.design.YawDerivatives``; for
+the NPS AUV II N_r = ½ρL⁴ N_r', N_ṙ = ½ρL⁵ N_ṙ', N_δ = ½ρL³ N_δ', the prime system of Fossen
+2021 App. D.2). For NPS AUV II at 1.5 m/s: a ≈ -0.47 s⁻¹, b ≈ -0.107 s⁻² (a positive rudder
 turns the vehicle to port).
 """
 
@@ -15,7 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from auv_dynamics.vehicle import VehicleParams
+from auv_dynamics.design import YawDerivatives
 
 
 @dataclass(frozen=True)
@@ -34,13 +35,6 @@ class YawModel:
         return self.b2 * speed * speed
 
     @classmethod
-    def from_vehicle(cls, vehicle: VehicleParams) -> YawModel:
-        """From the vehicle's linear yaw derivatives N_r', N_ṙ', N_δr' (Healey & Lienard table)."""
-        h = vehicle.data['hydrodynamics']
-        rb = vehicle.rigid_body
-        half_rho = 0.5 * rb.rho
-        inertia = rb.inertia[2] - half_rho * rb.length**5 * h['Nrdot']
-        return cls(
-            a1=half_rho * rb.length**4 * h['Nr'] / inertia,
-            b2=half_rho * rb.length**3 * h['Ndr'] / inertia,
-        )
+    def from_derivatives(cls, d: YawDerivatives) -> YawModel:
+        """a_1 = n_r / (I_z - N_ṙ), b_2 = n_δ / (I_z - N_ṙ)."""
+        return cls(a1=d.n_r / d.inertia, b2=d.n_delta / d.inertia)

@@ -25,10 +25,3 @@ def rotation_matrix(phi: float, theta: float, psi: float) -> Matrix3:
         (-sth, cth * sphi, cth * cphi),
     )
 
-
-def wrap_angle(angle: float) -> float:
-    """Wrap an angle to (-π, π]."""
-    wrapped = math.fmod(angle + math.pi, 2.0 * math.pi)
-    if wrapped <= 0.0:
-        wrapped += 2.0 * math.pi
-    return wrapped - math.pi

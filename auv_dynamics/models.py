@@ -1,27 +1,59 @@
 """Registry of vehicle model classes: the "model class" half of a vehicle.
 
-A model module exposes ``ACTUATORS`` (joint order), ``REQUIRED_DATA`` (sections and keys it
-reads from the vehicle YAML) and ``make_dynamics(params)``. New vehicles register here.
+A model class declares its actuators (name, kind, quantity, in the order its dynamics take
+them), the data sections and keys it reads from the vehicle YAML, its state layout and the
+6-DOF pose/twist view it gives the contract, the linear design derivatives it can offer to
+controllers, and ``make_dynamics(params)``. A new vehicle model is a new module plus one line
+in ``MODELS``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 
 from auv_dynamics import nps_auv2
 from auv_dynamics.dynamics import Dynamics
 from auv_dynamics.vehicle import VehicleParams
+from auv_msgs_py.joints import ActuatorKind, Quantity
+
+#: the contract's 6-DOF view of any state: [u v w p q r N E D φ θ ψ] (ν FRD, η NED)
+VIEW = ('u', 'v', 'w', 'p', 'q', 'r', 'north', 'east', 'down', 'roll', 'pitch', 'yaw')
+
+
+@dataclass(frozen=True)
+class StateLayout:
+    """A model's state vector: its names, and the map from a state (or its time derivative,
+    the map is linear) to the 6-DOF view ``VIEW`` and back from a view (initial conditions).
+    ``None`` maps mean the state *is* the view (a 6-DOF model)."""
+
+    names: tuple[str, ...]
+    view: Callable[[Sequence[float]], Sequence[float]] | None = None
+    from_view: Callable[[Sequence[float]], list[float]] | None = None
+
+    def to_view(self, x: Sequence[float]) -> Sequence[float]:
+        """The 6-DOF view of state x (x itself for a 6-DOF model)."""
+        return x if self.view is None else self.view(x)
+
+    def initial(self, view: Sequence[float]) -> list[float]:
+        """The state of a 6-DOF view."""
+        return list(view) if self.from_view is None else self.from_view(view)
+
+
+SIX_DOF = StateLayout(VIEW)
 
 
 @dataclass(frozen=True)
 class ModelClass:
-    """What the plant needs to know about a model."""
+    """What the plant and the configuration need to know about a model."""
 
     name: str
-    actuators: tuple[str, ...]
+    actuators: tuple[tuple[str, ActuatorKind, Quantity], ...]
     required_data: Mapping[str, tuple[str, ...]]
     make_dynamics: Callable[[VehicleParams], Dynamics]
+    state: StateLayout = SIX_DOF
+    #: linear design derivatives offered to controllers ('yaw', 'diving'), see ``auv_dynamics.design``
+    design: Mapping[str, Callable[[VehicleParams], object]] = field(default_factory=dict)
 
 
 MODELS: dict[str, ModelClass] = {
@@ -30,5 +62,16 @@ MODELS: dict[str, ModelClass] = {
         actuators=nps_auv2.ACTUATORS,
         required_data=nps_auv2.REQUIRED_DATA,
         make_dynamics=nps_auv2.make_dynamics,
+        design={'yaw': nps_auv2.yaw_derivatives, 'diving': nps_auv2.diving_derivatives},
     ),
 }
+
+
+def model_class(vehicle: VehicleParams) -> ModelClass:
+    """The model class of ``vehicle``."""
+    return MODELS[vehicle.model]
+
+
+def register(model: ModelClass) -> None:
+    """Add a model class (for models defined outside this package, e.g. in a test)."""
+    MODELS[model.name] = model

@@ -38,8 +38,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from auv_dynamics.design import DivingDerivatives, YawDerivatives
 from auv_dynamics.dynamics import Dynamics, Forcing
 from auv_dynamics.vehicle import VehicleParams
+from auv_msgs_py.joints import ActuatorKind, Quantity
 
 #: Non-dimensional derivatives the model needs from the vehicle data's ``hydrodynamics``.
 HYDRO_KEYS: tuple[str, ...] = (
@@ -53,8 +55,13 @@ HYDRO_KEYS: tuple[str, ...] = (
 ).split()
 CROSS_FLOW_KEYS: tuple[str, ...] = ('cdy', 'cdz', 'section_height', 'section_width')
 PROPULSION_KEYS: tuple[str, ...] = ('k_eta', 'cd0', 'ct_scale')
-#: Joints in the order ``derivatives`` takes them.
-ACTUATORS: tuple[str, ...] = ('rudder', 'stern_plane', 'bow_plane', 'propeller')
+#: Joints in the order ``derivatives`` takes them: the fins' angles and the propeller's shaft speed.
+ACTUATORS: tuple[tuple[str, ActuatorKind, Quantity], ...] = (
+    ('rudder', ActuatorKind.FIN, Quantity.ANGLE),
+    ('stern_plane', ActuatorKind.FIN, Quantity.ANGLE),
+    ('bow_plane', ActuatorKind.FIN, Quantity.ANGLE),
+    ('propeller', ActuatorKind.THRUSTER, Quantity.SHAFT_SPEED),
+)
 REQUIRED_DATA: dict[str, tuple[str, ...]] = {
     'hydrodynamics': HYDRO_KEYS,
     'cross_flow': CROSS_FLOW_KEYS,
@@ -88,6 +95,37 @@ def mass_matrix(params: VehicleParams) -> np.ndarray:
     t_inv = np.diag([1.0, 1.0, 1.0, L, L, L])
     m_a = -0.5 * rb.rho * L**3 * (t_inv @ a @ t_inv)
     return m_rb + m_a
+
+
+def yaw_derivatives(params: VehicleParams) -> YawDerivatives:
+    """The steering subsystem of Healey & Lienard 1993 §V (Gao eq. (23)): N_r, N_ṙ, N_δr from
+    the prime derivatives, N_r = ½ρL⁴ N_r' U, N_ṙ = ½ρL⁵ N_ṙ', N_δ = ½ρL³ N_δr' U² (Fossen 2021
+    App. D.2), on the rudder."""
+    h = params.data['hydrodynamics']
+    rb = params.rigid_body
+    half_rho = 0.5 * rb.rho
+    return YawDerivatives(
+        inertia=rb.inertia[2] - half_rho * rb.length**5 * h['Nrdot'],
+        n_r=half_rho * rb.length**4 * h['Nr'],
+        n_delta=half_rho * rb.length**3 * h['Ndr'],
+        joint='rudder',
+    )
+
+
+def diving_derivatives(params: VehicleParams) -> DivingDerivatives:
+    """The diving subsystem of Healey & Lienard 1993 §V (Gao eq. (34)): Z_w, Z_q, M_w, M_q,
+    Z_δs, M_δs scaled by ½ρL^k, the heave/pitch block of M_RB + M_A and the metacentric
+    moment M_θ = -(z_G W - z_B B), on the stern plane."""
+    rb = params.rigid_body
+    h = params.data['hydrodynamics']
+    r2, r3, r4 = (0.5 * rb.rho * rb.length**k for k in (2, 3, 4))
+    return DivingDerivatives(
+        inertia=mass_matrix(params)[np.ix_((2, 4), (2, 4))],
+        z_w=r2 * h['Zw'], z_q=rb.mass + r3 * h['Zq'], m_w=r3 * h['Muw'], m_q=r4 * h['Muq'],
+        m_theta=-(rb.r_g[2] * rb.weight - rb.r_b[2] * rb.buoyancy),
+        z_delta=r2 * h['Zds'], m_delta=r3 * h['Mds'],
+        joint='stern_plane',
+    )
 
 
 def make_dynamics(params: VehicleParams, cross_flow_stations: int = 3) -> Dynamics:

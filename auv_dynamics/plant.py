@@ -1,7 +1,8 @@
 """The plant core: a vehicle model in its environment, integrated by fixed-step RK4.
 
-One ``Plant`` owns the 12-state x = [ν; η] (Fossen 2021 eq. (2.53) ordering ν first), the
-actuator servos, the current and the sea. ``advance(command, steps)`` holds the command
+One ``Plant`` owns the model's state x (for a 6-DOF model the 12-state x = [ν; η], Fossen
+2021 eq. (2.53) ordering ν first; any model gives its 6-DOF view through its state layout),
+the actuator servos, the current and the sea. ``advance(command, steps)`` holds the command
 (zero-order hold) over ``steps`` integration steps of ``dt``. The wave load τ_w is
 evaluated at the start of each ``advance`` call (the control period, 20 Hz by default) and
 held over it: the fastest sea-state-5 component (4 ω_p = 2.6 rad/s) met head-on at 1.5 m/s
@@ -21,7 +22,7 @@ from dataclasses import dataclass
 from auv_dynamics.actuators import ActuatorBank
 from auv_dynamics.current import Current
 from auv_dynamics.kinematics import Matrix3, rotation_matrix
-from auv_dynamics.models import MODELS
+from auv_dynamics.models import model_class
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.waves import WaveField
 
@@ -49,7 +50,8 @@ class Plant:
         current: Current | None = None,
         waves: WaveField | None = None,
     ) -> None:
-        model = MODELS[vehicle.model]
+        model = model_class(vehicle)
+        self.layout = model.state
         self.vehicle = vehicle
         self.dt = dt
         self.current = current
@@ -58,7 +60,7 @@ class Plant:
         self.actuators = ActuatorBank(vehicle.actuators, dt)
         if initial.actuators:
             self.actuators.reset(initial.actuators)
-        self.x: list[float] = [*initial.velocity, *initial.position, *initial.attitude]
+        self.x: list[float] = self.layout.initial([*initial.velocity, *initial.position, *initial.attitude])
         self.step_count = 0
         self._tau: list[float] = list(_ZERO6)
 
@@ -72,19 +74,29 @@ class Plant:
         """Water velocity at the vehicle, NED, m/s."""
         return self.current.velocity_ned if self.current is not None else (0.0, 0.0, 0.0)
 
+    def view(self) -> Sequence[float]:
+        """The 6-DOF view [u v w p q r N E D φ θ ψ] of the state (the state itself for 6 DOF)."""
+        return self.layout.to_view(self.x)
+
     def rotation(self) -> Matrix3:
         """R_b^n at the current attitude."""
-        return rotation_matrix(self.x[9], self.x[10], self.x[11])
+        x = self.view()
+        return rotation_matrix(x[9], x[10], x[11])
 
     def wave_elevation(self) -> float:
         """Sea-surface elevation above the vehicle, m (0 in calm water)."""
         if self.waves is None:
             return 0.0
-        return self.waves.elevation(self.x[6], self.x[7], self.time)
+        x = self.view()
+        return self.waves.elevation(x[6], x[7], self.time)
 
     def derivatives(self) -> tuple[float, ...]:
         """ẋ at the present state, actuator positions and environment."""
         return self._dynamics.derivatives(self.x, self.actuators.positions, self.current_ned, self._tau)
+
+    def view_derivatives(self) -> Sequence[float]:
+        """The time derivative of the 6-DOF view (the layout's map is linear)."""
+        return self.layout.to_view(self.derivatives())
 
     def advance(self, command: Sequence[float], steps: int) -> None:
         """Hold ``command`` (vehicle joint order) for ``steps`` integration steps."""
@@ -94,7 +106,8 @@ class Plant:
         bank = self.actuators
         x = self.x
         if self.waves is not None:
-            self._tau = self.waves.loads((x[6], x[7], x[8]), self.rotation(), self.time)
+            v = self.view()
+            self._tau = self.waves.loads((v[6], v[7], v[8]), self.rotation(), self.time)
         tau, current = self._tau, self.current_ned
         target = bank.clip(command)
         for _ in range(steps):

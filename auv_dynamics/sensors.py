@@ -1,8 +1,12 @@
 """Sensor models with seeded noise, constant biases and their own rates.
 
-Each sensor draws from its own ``numpy.random.Generator`` (spawned from the scenario seed),
-so adding or removing one sensor never changes the others' noise. Readings are in the core
-frames (NED/FRD); ``auv_msgs_py.frames`` converts them for the messages.
+A vehicle declares the sensors it carries in its data (``sensors:`` of its YAML, parsed into
+the specs below); the world builds one model per spec. Each draws from its own
+``numpy.random.Generator`` (spawned from the scenario seed, in the vehicle's sensor order),
+so adding or removing one sensor never changes the others' noise. A sensor reads the
+vehicle's 6-DOF view (``auv_dynamics.models.StateLayout``), whatever its model's own state;
+readings are in the core frames (NED/FRD) and ``auv_msgs_py.frames`` converts them for the
+messages.
 
 * IMU: attitude (φ, θ, ψ), body rates (p, q, r) and specific force f = v̇ + ω×v - Rᵀ g^n.
 * DVL: body velocity over ground (u, v, w) — bottom-lock, so currents do not enter.
@@ -12,13 +16,15 @@ frames (NED/FRD); ``auv_msgs_py.frames`` converts them for the messages.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
 from auv_dynamics.kinematics import Matrix3
 from auv_dynamics.noise import GaussianStream
+from auv_msgs_py.types import DepthReading, DvlReading, ImuReading
 
 ATMOSPHERE_PA = 101325.0
 
@@ -32,38 +38,69 @@ class NoiseParams:
 
 
 @dataclass(frozen=True)
-class SensorParams:
-    """Rates (Hz) and noise of the sensor suite, and for fault studies the last sim time (s)
-    each sensor reports (``inf``: never fails)."""
+class ImuSpec:
+    """IMU sample rate (Hz), noise per quantity, and for fault studies the last sim time (s)
+    it reports (``inf``: never fails)."""
 
-    imu_rate: float = 20.0
-    dvl_rate: float = 5.0
-    depth_rate: float = 10.0
+    rate: float = 20.0
     attitude: NoiseParams = NoiseParams(sigma=0.002)
     gyro: NoiseParams = NoiseParams(sigma=0.001, bias=0.0005)
     accel: NoiseParams = NoiseParams(sigma=0.02)
-    dvl: NoiseParams = NoiseParams(sigma=0.01, bias=0.002)
+    until: float = math.inf
+    kind = 'imu'
+
+    def variances(self) -> tuple[float, float, float]:
+        """σ² of attitude, rate and specific force (the message covariances)."""
+        return self.attitude.sigma ** 2, self.gyro.sigma ** 2, self.accel.sigma ** 2
+
+
+@dataclass(frozen=True)
+class DvlSpec:
+    """Bottom-lock DVL: rate (Hz), velocity noise, last report time (s)."""
+
+    rate: float = 5.0
+    velocity: NoiseParams = NoiseParams(sigma=0.01, bias=0.002)
+    until: float = math.inf
+    kind = 'dvl'
+
+    def variances(self) -> tuple[float]:
+        """σ² of the velocity."""
+        return (self.velocity.sigma ** 2,)
+
+
+@dataclass(frozen=True)
+class DepthSpec:
+    """Pressure depth sensor: rate (Hz), pressure noise (Pa), last report time (s)."""
+
+    rate: float = 10.0
     pressure: NoiseParams = NoiseParams(sigma=50.0)
-    imu_until: float = math.inf
-    dvl_until: float = math.inf
-    depth_until: float = math.inf
+    until: float = math.inf
+    kind = 'depth'
+
+    def variances(self) -> tuple[float]:
+        """σ² of the pressure."""
+        return (self.pressure.sigma ** 2,)
+
+
+SensorSpec = ImuSpec | DvlSpec | DepthSpec
 
 
 @dataclass(frozen=True)
-class ImuReading:
-    attitude: tuple[float, float, float]
-    rates: tuple[float, float, float]
-    specific_force: tuple[float, float, float]
+class Environment:
+    """What a sensor may need of the world besides the vehicle's state: water ρ g, gravity."""
+
+    rho: float
+    g: float
 
 
-@dataclass(frozen=True)
-class DvlReading:
-    velocity: tuple[float, float, float]
+class Body(Protocol):
+    """What a sensor reads of the plant: the 6-DOF view, its derivative and R_b^n."""
 
+    def view(self) -> Sequence[float]: ...
 
-@dataclass(frozen=True)
-class DepthReading:
-    pressure: float
+    def view_derivatives(self) -> Sequence[float]: ...
+
+    def rotation(self) -> Matrix3: ...
 
 
 def _noisy(stream: GaussianStream, values: tuple[float, ...], noise: NoiseParams) -> tuple[float, ...]:
@@ -71,33 +108,67 @@ def _noisy(stream: GaussianStream, values: tuple[float, ...], noise: NoiseParams
     return tuple(v + noise.bias + noise.sigma * n for v, n in zip(values, draws, strict=True))
 
 
-class SensorSuite:
-    """IMU, DVL and depth sensor of one vehicle."""
+class Imu:
+    """Attitude, rates and specific force at the body origin."""
 
-    def __init__(self, params: SensorParams, rngs: tuple[np.random.Generator, ...], rho: float, g: float) -> None:
-        self.params = params
-        self._imu_noise, self._dvl_noise, self._depth_noise = (GaussianStream(rng) for rng in rngs)
-        self._rho_g = rho * g
-        self._g = g
+    def __init__(self, spec: ImuSpec, rng: np.random.Generator, env: Environment) -> None:
+        self.spec = spec
+        self._noise = GaussianStream(rng)
+        self._g = env.g
 
-    def imu(self, x: Sequence[float], nu_dot: Sequence[float], rot: Matrix3) -> ImuReading:
-        """Sample the IMU at state x with body acceleration ν̇ and rotation R_b^n."""
+    def read(self, body: Body) -> ImuReading:
+        """Sample the body's 6-DOF view with its acceleration ν̇ and rotation R_b^n."""
+        x = body.view()
         u, v, w, p, q, r = x[0:6]
-        ax = nu_dot[0] + q * w - r * v - rot[2][0] * self._g
-        ay = nu_dot[1] + r * u - p * w - rot[2][1] * self._g
-        az = nu_dot[2] + p * v - q * u - rot[2][2] * self._g
-        pp = self.params
+        a, rot = body.view_derivatives(), body.rotation()
+        ax = a[0] + q * w - r * v - rot[2][0] * self._g
+        ay = a[1] + r * u - p * w - rot[2][1] * self._g
+        az = a[2] + p * v - q * u - rot[2][2] * self._g
+        s = self.spec
         return ImuReading(
-            attitude=_noisy(self._imu_noise, (x[9], x[10], x[11]), pp.attitude),
-            rates=_noisy(self._imu_noise, (p, q, r), pp.gyro),
-            specific_force=_noisy(self._imu_noise, (ax, ay, az), pp.accel),
+            attitude=_noisy(self._noise, (x[9], x[10], x[11]), s.attitude),
+            rates=_noisy(self._noise, (p, q, r), s.gyro),
+            specific_force=_noisy(self._noise, (ax, ay, az), s.accel),
         )
 
-    def dvl(self, x: Sequence[float]) -> DvlReading:
-        """Sample the DVL (velocity over ground, body frame)."""
-        return DvlReading(velocity=_noisy(self._dvl_noise, (x[0], x[1], x[2]), self.params.dvl))
 
-    def depth(self, x: Sequence[float]) -> DepthReading:
-        """Sample the pressure sensor."""
-        pressure = ATMOSPHERE_PA + self._rho_g * x[8]
-        return DepthReading(pressure=_noisy(self._depth_noise, (pressure,), self.params.pressure)[0])
+class Dvl:
+    """Velocity over ground, body frame."""
+
+    def __init__(self, spec: DvlSpec, rng: np.random.Generator, env: Environment) -> None:
+        self.spec = spec
+        self._noise = GaussianStream(rng)
+
+    def read(self, body: Body) -> DvlReading:
+        """Sample the body's 6-DOF view."""
+        x = body.view()
+        return DvlReading(velocity=_noisy(self._noise, (x[0], x[1], x[2]), self.spec.velocity))
+
+
+class PressureDepth:
+    """Absolute pressure at the body origin."""
+
+    def __init__(self, spec: DepthSpec, rng: np.random.Generator, env: Environment) -> None:
+        self.spec = spec
+        self._noise = GaussianStream(rng)
+        self._rho_g = env.rho * env.g
+
+    def read(self, body: Body) -> DepthReading:
+        """Sample the body's depth."""
+        pressure = ATMOSPHERE_PA + self._rho_g * body.view()[8]
+        return DepthReading(pressure=_noisy(self._noise, (pressure,), self.spec.pressure)[0])
+
+
+Sensor = Imu | Dvl | PressureDepth
+#: sensor kind → (spec class, model class): the sensors a vehicle can declare
+SENSOR_KINDS: dict[str, tuple[type[SensorSpec], Callable[[SensorSpec, np.random.Generator, Environment], Sensor]]] = {
+    'imu': (ImuSpec, Imu),
+    'dvl': (DvlSpec, Dvl),
+    'depth': (DepthSpec, PressureDepth),
+}
+
+
+def make_sensor(spec: SensorSpec, rng: np.random.Generator, env: Environment) -> Sensor:
+    """The model of one declared sensor."""
+    return SENSOR_KINDS[spec.kind][1](spec, rng, env)
+

@@ -1,39 +1,44 @@
 """Vehicle parameters: the data half of "a vehicle is data + a model class".
 
-A vehicle YAML (config/vehicles/) is parsed by ``auv_sim.scenario`` into these frozen
-dataclasses; the model class named by ``VehicleParams.model`` turns them into dynamics.
-Everything here is SI and radians.
+A vehicle YAML (config/vehicles/) is parsed by the configuration layer (``auv_config``) into
+these frozen dataclasses; the model class named by ``VehicleParams.model``
+(``auv_dynamics.models``) turns them into dynamics. Everything here is SI and radians.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from enum import StrEnum
 
-
-class ActuatorKind(StrEnum):
-    """What an actuator's command means."""
-
-    FIN = 'fin'            # command is a deflection angle, rad (JointState.position)
-    THRUSTER = 'thruster'  # command is a shaft speed, rad/s (JointState.velocity)
+from auv_dynamics.sensors import SensorSpec
+from auv_msgs_py.joints import ActuatorKind, Quantity
 
 
 @dataclass(frozen=True)
 class Limits:
-    """Symmetric amplitude and rate limits of one actuator.
+    """Amplitude low ≤ x ≤ high and rate rate_low ≤ ẋ ≤ rate_high of one actuator, in its
+    quantity's unit (rad, rad/s, N, m³, m) and per second; low < high, rate_low < 0 < rate_high."""
 
-    amplitude: |x| ≤ amplitude (rad for fins, rad/s for thrusters).
-    rate: |ẋ| ≤ rate (rad/s for fins, rad/s² for thrusters).
-    """
+    low: float
+    high: float
+    rate_low: float
+    rate_high: float
 
-    amplitude: float
-    rate: float
+    @classmethod
+    def symmetric(cls, amplitude: float, rate: float) -> Limits:
+        """|x| ≤ amplitude, |ẋ| ≤ rate."""
+        return cls(-amplitude, amplitude, -rate, rate)
+
+    def contains(self, other: Limits) -> bool:
+        """Whether ``other`` lies within these limits (amplitude and rate)."""
+        tol = 1e-12
+        return (other.low >= self.low - tol and other.high <= self.high + tol
+                and other.rate_low >= self.rate_low - tol and other.rate_high <= self.rate_high + tol)
 
 
 @dataclass(frozen=True)
 class ActuatorSpec:
-    """One control surface or thruster.
+    """One control surface, thruster, buoyancy engine or moving mass.
 
     ``limits`` are enforced on every command by the limiter; ``hard_limits`` are the
     physical ones the plant's actuator model enforces again (limits ⊆ hard_limits).
@@ -41,6 +46,7 @@ class ActuatorSpec:
 
     name: str
     kind: ActuatorKind
+    quantity: Quantity
     time_constant: float
     limits: Limits
     hard_limits: Limits
@@ -72,18 +78,29 @@ class RigidBody:
 
 @dataclass(frozen=True)
 class VehicleParams:
-    """A vehicle: its model class name, rigid body, actuators and model-specific data."""
+    """A vehicle: its model class name, rigid body, actuators, sensors and model-specific data."""
 
     name: str
     model: str
     rigid_body: RigidBody
     actuators: tuple[ActuatorSpec, ...]
+    sensors: tuple[SensorSpec, ...]
     data: Mapping[str, Mapping[str, float]]
 
     @property
     def actuator_names(self) -> tuple[str, ...]:
         """Joint names in the order the model expects them."""
         return tuple(a.name for a in self.actuators)
+
+    @property
+    def joint_fields(self) -> tuple[str, ...]:
+        """The JointState field of each joint's quantity, in joint order."""
+        return tuple(a.quantity.field for a in self.actuators)
+
+    @property
+    def sensor_names(self) -> tuple[str, ...]:
+        """The sensors the vehicle carries, in the order their random streams are spawned."""
+        return tuple(s.kind for s in self.sensors)
 
     def actuator(self, name: str) -> ActuatorSpec:
         """The actuator called ``name``."""

@@ -2,9 +2,10 @@
 
 ``World`` is what both the plant node and the headless runner drive: at control step k
 (t_k = k·T_c) read ``truth`` and the sensors that are due, then ``step(command)`` holds the
-command over T_c. Randomness comes from one seed through ``numpy.random.SeedSequence``,
-spawned into independent streams (current, waves, IMU, DVL, depth), so the same seed gives
-the same trajectory everywhere.
+command over T_c. The sensors are the vehicle's own (declared in its data). Randomness comes
+from one seed through ``numpy.random.SeedSequence``, spawned into independent streams
+(current, waves, then one per sensor in the vehicle's order), so the same seed gives the same
+trajectory everywhere.
 """
 
 from __future__ import annotations
@@ -16,39 +17,32 @@ import numpy as np
 
 from auv_dynamics.current import Current, CurrentParams
 from auv_dynamics.plant import InitialState, Plant
-from auv_dynamics.sensors import DepthReading, DvlReading, ImuReading, SensorParams, SensorSuite
+from auv_dynamics.sensors import Environment, SensorSpec, make_sensor
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.waves import WaveField, WaveParams
+from auv_msgs_py.types import Reading
+
+#: sensor name → its reading at one control step (None where not due)
+SensorSample = dict[str, Reading | None]
 
 
 @dataclass(frozen=True)
 class WorldConfig:
-    """Everything a world is made of."""
+    """Everything a world is made of; ``sensors`` are the vehicle's, as the scenario tuned them."""
 
     vehicle: VehicleParams
     dt: float
     control_period: float
     initial: InitialState
-    sensors: SensorParams
+    sensors: tuple[SensorSpec, ...]
     current: CurrentParams | None
     waves: WaveParams | None
     seed: int
 
 
-@dataclass(frozen=True)
-class SensorSample:
-    """The readings due at one control step (None where a sensor is not due)."""
-
-    imu: ImuReading | None
-    dvl: DvlReading | None
-    depth: DepthReading | None
-
-
-def sensor_every(sensors: SensorParams, control_period: float) -> tuple[int, int, int]:
-    """Control steps between samples of the IMU, DVL and depth sensor (sampled when k % n == 0)."""
-    imu, dvl, depth = (max(1, round(1.0 / (rate * control_period)))
-                       for rate in (sensors.imu_rate, sensors.dvl_rate, sensors.depth_rate))
-    return imu, dvl, depth
+def sensor_every(sensors: Sequence[SensorSpec], control_period: float) -> dict[str, int]:
+    """Control steps between samples of each sensor (sampled when k % n == 0)."""
+    return {s.kind: max(1, round(1.0 / (s.rate * control_period))) for s in sensors}
 
 
 class World:
@@ -56,7 +50,8 @@ class World:
 
     def __init__(self, config: WorldConfig) -> None:
         self.config = config
-        streams = [np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(5)]
+        streams = [np.random.default_rng(s)
+                   for s in np.random.SeedSequence(config.seed).spawn(2 + len(config.sensors))]
         body = config.vehicle.rigid_body
         current = Current(config.current, config.control_period, streams[0]) if config.current else None
         waves = (
@@ -65,9 +60,10 @@ class World:
             else None
         )
         self.plant = Plant(config.vehicle, config.dt, config.initial, current, waves)
-        self.sensors = SensorSuite(config.sensors, tuple(streams[2:5]), body.rho, body.g)
+        env = Environment(body.rho, body.g)
+        self.sensors = tuple(make_sensor(spec, rng, env) for spec, rng in zip(config.sensors, streams[2:], strict=True))
         self.substeps = round(config.control_period / config.dt)
-        self._every = sensor_every(config.sensors, config.control_period)
+        self._every = tuple(sensor_every(config.sensors, config.control_period).values())
         self.k = 0
 
     @property
@@ -82,16 +78,10 @@ class World:
 
     def sample_sensors(self) -> SensorSample:
         """Readings of the sensors due at step k (each stream advances only when sampled); a
-        sensor past its ``*_until`` time (fault injection) stays silent."""
-        x, k, t = self.plant.x, self.k, self.time
-        imu_every, dvl_every, depth_every = self._every
-        p = self.sensors.params
-        imu = None
-        if k % imu_every == 0 and t <= p.imu_until:
-            imu = self.sensors.imu(x, self.plant.derivatives(), self.plant.rotation())
-        dvl = self.sensors.dvl(x) if k % dvl_every == 0 and t <= p.dvl_until else None
-        depth = self.sensors.depth(x) if k % depth_every == 0 and t <= p.depth_until else None
-        return SensorSample(imu, dvl, depth)
+        sensor past its ``until`` time (fault injection) stays silent."""
+        k, t = self.k, self.time
+        return {sensor.spec.kind: sensor.read(self.plant) if k % every == 0 and t <= sensor.spec.until else None
+                for sensor, every in zip(self.sensors, self._every, strict=True)}
 
     def step(self, command: Sequence[float]) -> None:
         """Hold ``command`` over one control period."""

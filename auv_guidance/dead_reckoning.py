@@ -23,11 +23,12 @@ distance travelled; Paull et al. 2014, IEEE J. Ocean. Eng. 39(1)). The estimate 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from auv_dynamics.kinematics import rotation_matrix
-from auv_dynamics.sensors import ATMOSPHERE_PA, DepthReading, DvlReading, ImuReading
+from auv_dynamics.sensors import ATMOSPHERE_PA
+from auv_msgs_py.types import DepthReading, DvlReading, ImuReading, Reading
 
 
 @dataclass(frozen=True)
@@ -45,6 +46,8 @@ class DeadReckoningParams:
 class DeadReckoning:
     """Integrates the sensor stream into a navigation estimate."""
 
+    reads = ('imu', 'dvl', 'depth')
+
     def __init__(self, params: DeadReckoningParams, control_period: float) -> None:
         self.params = params
         self._period = control_period
@@ -57,8 +60,12 @@ class DeadReckoning:
         self._v_ned: tuple[float, float, float] | None = None
         self.distance = 0.0
 
-    def update(self, imu: ImuReading | None, dvl: DvlReading | None, depth: DepthReading | None) -> list[float]:
-        """Fold in the readings of one control step (None: not due) and return x̂_k."""
+    def update(self, readings: Mapping[str, Reading | None]) -> list[float]:
+        """Fold in the readings of one control step (absent or None: not due) and return x̂_k."""
+        imu, dvl, depth = (readings.get(name) for name in self.reads)
+        assert imu is None or isinstance(imu, ImuReading)
+        assert dvl is None or isinstance(dvl, DvlReading)
+        assert depth is None or isinstance(depth, DepthReading)
         if imu is not None:
             self._attitude, self._rates = imu.attitude, imu.rates
         if dvl is not None:
@@ -90,6 +97,10 @@ class DeadReckoning:
         """Horizontal position standard deviation σ(d), m."""
         p = self.params
         return math.hypot(p.initial_sigma, p.drift_fraction * self.distance)
+
+    def status(self) -> dict[str, str]:
+        """What /nav/status reports besides the source and counters."""
+        return {'distance': f'{self.distance:.2f}', 'sigma': f'{self.sigma:.3f}'}
 
     def covariance(self) -> Sequence[float]:
         """6×6 pose covariance (row-major, ENU/FLU order x y z roll pitch yaw) for Odometry."""

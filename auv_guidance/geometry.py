@@ -1,4 +1,5 @@
-"""Path geometry of Gao et al. 2012 §3.1, eqs. (13)-(20) and (27), in NED.
+"""Path geometry of the guidance laws, Gao et al. 2012 §3.1, eqs. (13), (18)-(20) and (27), in NED
+(the distances of eqs. (14)-(17) are the mission's: ``auv_msgs_py.mission``).
 
 Conventions (Fossen 2021 §12.4, path-tangential frame): ψ is the heading, β = atan2(v, u)
 the sideslip (crab) angle, so ψ + β is the course; the cross-track error e is positive
@@ -10,33 +11,13 @@ from __future__ import annotations
 
 import math
 
-from auv_dynamics.kinematics import wrap_angle
-from auv_guidance.route import Point, Segment
+from auv_msgs_py.frames import wrap_angle
+from auv_msgs_py.mission import Point, Segment, distance_to_go
 
 
 def heading_error(psi: float, beta: float, segment: Segment) -> float:
     """ψ̃ = ψ + β - ψ_i wrapped to (-π, π], Gao eq. (13)."""
     return wrap_angle(psi + beta - segment.heading)
-
-
-def distance_to_go(position: Point, segment: Segment) -> float:
-    """S_i: projection of the vector to waypoint i on the segment, Gao eqs. (14)-(15).
-
-    Positive while the vehicle has not passed waypoint i along the track.
-    """
-    dn, de = segment.end[0] - position[0], segment.end[1] - position[1]
-    return dn * math.cos(segment.heading) + de * math.sin(segment.heading)
-
-
-def cross_track_error(position: Point, segment: Segment) -> float:
-    """e = D_i sin(δψ), δψ = ψ_i - atan2(ΔE, ΔN) wrapped, Gao eqs. (16)-(17).
-
-    D_i is the distance to waypoint i and δψ the angle between the line to it and the
-    segment; equal to -(N - N_{i-1}) sin ψ_i + (E - E_{i-1}) cos ψ_i.
-    """
-    dn, de = segment.end[0] - position[0], segment.end[1] - position[1]
-    delta = wrap_angle(segment.heading - math.atan2(de, dn))
-    return math.hypot(dn, de) * math.sin(delta)
 
 
 def cross_track_rates(speed: float, psi_tilde: float, r: float) -> tuple[float, float]:

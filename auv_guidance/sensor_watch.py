@@ -10,9 +10,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-#: the navigator's sensors, in the order of ``auv_dynamics.world.SensorSample``
-NAV_SENSORS = ('imu', 'dvl', 'depth')
-
 
 class SensorWatch:
     """Last report time of each named sensor; ``stale`` names the first one overdue."""

@@ -11,8 +11,7 @@ Quaternions are (x, y, z, w), the geometry_msgs order. Pure math, no ROS imports
 from __future__ import annotations
 
 import math
-
-from auv_dynamics.kinematics import wrap_angle
+from collections.abc import Sequence
 
 Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]
@@ -22,6 +21,14 @@ ODOM_FRAME = 'odom'
 BASE_FRAME = 'base_link'     # FLU body
 MAP_NED_FRAME = 'map_ned'    # REP-156-style names for the marine frames
 BASE_FRD_FRAME = 'base_link_frd'
+
+
+def wrap_angle(angle: float) -> float:
+    """Wrap an angle to (-π, π]."""
+    wrapped = math.fmod(angle + math.pi, 2.0 * math.pi)
+    if wrapped <= 0.0:
+        wrapped += 2.0 * math.pi
+    return wrapped - math.pi
 
 
 def ned_to_enu(v: Vec3) -> Vec3:
@@ -92,3 +99,9 @@ def attitude_through_quaternion(phi: float, theta: float, psi: float) -> Vec3:
     of the quaternion round trip included): the headless runner applies this where the
     node graph sends an attitude, so that both see bit-identical numbers."""
     return quaternion_enu_to_attitude_ned(attitude_ned_to_quaternion_enu(phi, theta, psi))
+
+
+def wire_state(x: Sequence[float]) -> list[float]:
+    """A 12-state [u v w p q r N E D φ θ ψ] as the receiver of its Odometry message sees it (the
+    attitude through the quaternion; the other fields cross exactly)."""
+    return [*x[:9], *attitude_through_quaternion(x[9], x[10], x[11])]

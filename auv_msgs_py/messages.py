@@ -18,11 +18,9 @@ from nav_msgs.msg import Odometry, Path
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure, Imu, JointState
 
-from auv_control.plane_command import SlidingState
-from auv_dynamics.sensors import DepthReading, DvlReading, ImuReading
-from auv_guidance.los_cte import GuidanceOutput
 from auv_msgs_py import frames
-from auv_msgs_py.parse import GUIDANCE_KEYS, NS, SLIDING_KEYS
+from auv_msgs_py.parse import GUIDANCE_KEYS, LEG_KEYS, NS, SLIDING_KEYS
+from auv_msgs_py.types import DepthReading, DvlReading, GuidanceOutput, ImuReading, Leg, SlidingState
 
 
 def stamp(t_ns: int) -> Time:
@@ -111,24 +109,27 @@ def current(t_ns: int, velocity_ned: Sequence[float]) -> Vector3Stamped:
     return msg
 
 
-def joint_state(t_ns: int, names: Sequence[str], fins: Sequence[bool], values: Sequence[float]) -> JointState:
-    """Actuator command/state: fin angle in ``position``, thruster rad/s in ``velocity``.
+def joint_state(t_ns: int, names: Sequence[str], fields: Sequence[str], values: Sequence[float]) -> JointState:
+    """Actuator command/state: each joint's value in the JointState field of its quantity
+    (``auv_msgs_py.joints``: a fin's angle in ``position``, a thruster's rad/s in ``velocity``
+    or its force in ``effort``, …), 0.0 in the other two.
 
-    position, velocity and effort are filled for every joint (unused entries 0.0): rosbags'
-    CDR reader rejects the padding Fast-CDR writes after empty trailing arrays.
+    position, velocity and effort are filled for every joint: rosbags' CDR reader rejects the
+    padding Fast-CDR writes after empty trailing arrays.
     """
     msg = JointState()
     msg.header.stamp = stamp(t_ns)
     msg.name = list(names)
-    msg.position = [v if fin else 0.0 for v, fin in zip(values, fins, strict=True)]
-    msg.velocity = [0.0 if fin else v for v, fin in zip(values, fins, strict=True)]
-    msg.effort = [0.0] * len(names)
+    msg.position = [v if f == 'position' else 0.0 for v, f in zip(values, fields, strict=True)]
+    msg.velocity = [v if f == 'velocity' else 0.0 for v, f in zip(values, fields, strict=True)]
+    msg.effort = [v if f == 'effort' else 0.0 for v, f in zip(values, fields, strict=True)]
     return msg
 
 
-def command_from_joint_state(msg: JointState, names: Sequence[str], fins: Sequence[bool],
+def command_from_joint_state(msg: JointState, names: Sequence[str], fields: Sequence[str],
                              previous: Sequence[float]) -> list[float] | None:
-    """Joint values in ``names`` order; joints the message omits keep ``previous``.
+    """Joint values in ``names`` order, each read from its quantity's field; joints the
+    message omits keep ``previous``.
 
     None if a named joint's value is missing from its array or is not finite.
     """
@@ -138,7 +139,7 @@ def command_from_joint_state(msg: JointState, names: Sequence[str], fins: Sequen
         i = index.get(name)
         if i is None:
             continue
-        arr = msg.position if fins[i] else msg.velocity
+        arr = getattr(msg, fields[i])
         if k >= len(arr) or not math.isfinite(arr[k]):
             return None
         out[i] = float(arr[k])
@@ -169,12 +170,27 @@ def guidance_state(t_ns: int, g: GuidanceOutput) -> DiagnosticArray:
     msg = DiagnosticArray()
     msg.header.stamp = stamp(t_ns)
     msg.header.frame_id = frames.MAP_FRAME
-    values = (g.waypoint, g.mode.value, g.complete, g.cross_track_error, g.path_heading, g.heading_error,
+    values = (g.waypoint, g.mode.value, g.cross_track_error, g.path_heading, g.heading_error,
               g.desired_heading, g.distance_to_go, g.reference[0], g.reference[1], g.along_track, g.depth,
               g.depth_rate)
     st = DiagnosticStatus(level=DiagnosticStatus.OK, name='guidance', message=g.mode.value, hardware_id='auv_gnc')
     st.values = [KeyValue(key=k, value=repr(v) if isinstance(v, float) else str(v))
                  for k, v in zip(GUIDANCE_KEYS, values, strict=True)]
+    msg.status = [st]
+    return msg
+
+
+def leg_state(t_ns: int, leg: Leg) -> DiagnosticArray:
+    """/guidance/leg: one DiagnosticStatus 'leg' with the active segment and the along-track
+    distance at its start (floats as repr: the guidance parses back the same bits)."""
+    msg = DiagnosticArray()
+    msg.header.stamp = stamp(t_ns)
+    msg.header.frame_id = frames.MAP_NED_FRAME
+    s = leg.segment
+    values = (leg.index, *s.start, *s.end, s.length, s.heading, leg.along_start)
+    st = DiagnosticStatus(level=DiagnosticStatus.OK, name='leg', message=f'leg {leg.index}', hardware_id='auv_gnc')
+    st.values = [KeyValue(key=k, value=repr(v) if isinstance(v, float) else str(v))
+                 for k, v in zip(LEG_KEYS, values, strict=True)]
     msg.status = [st]
     return msg
 
@@ -217,6 +233,16 @@ def path(t_ns: int, waypoints: Sequence[tuple[float, float]], down: float) -> Pa
         poses.append(pose_stamped(t_ns, n, e, down, math.atan2(e1 - e0, n1 - n0)))
     msg.poses = poses
     return msg
+
+
+def reading(t_ns: int, value: ImuReading | DvlReading | DepthReading, variances: Sequence[float]
+            ) -> Imu | TwistWithCovarianceStamped | FluidPressure:
+    """The sensor message of a reading (its noise variances in the covariance fields)."""
+    if isinstance(value, ImuReading):
+        return imu(t_ns, value.attitude, value.rates, value.specific_force, *variances)
+    if isinstance(value, DvlReading):
+        return dvl(t_ns, value.velocity, *variances)
+    return depth(t_ns, value.pressure, *variances)
 
 
 def imu_reading(msg: Imu) -> ImuReading | None:

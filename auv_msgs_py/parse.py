@@ -7,20 +7,22 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from auv_control.plane_command import SlidingState
-from auv_guidance.los_cte import GuidanceOutput, Mode
 from auv_msgs_py import frames
+from auv_msgs_py.mission import Segment
+from auv_msgs_py.types import GuidanceOutput, Leg, Mode, SlidingState
 
 NS = 1_000_000_000
 
 
 #: /guidance/state keys (NED quantities suffixed _ned; angles rad, lengths m)
-GUIDANCE_KEYS = ('waypoint', 'mode', 'complete', 'cross_track_error', 'path_heading_ned', 'heading_error',
+GUIDANCE_KEYS = ('waypoint', 'mode', 'cross_track_error', 'path_heading_ned', 'heading_error',
                  'desired_heading_ned', 'distance_to_go', 'reference_north', 'reference_east', 'along_track',
                  'depth_reference', 'depth_reference_rate')
 
 
 SLIDING_KEYS = ('sigma', 'phi', 'equivalent', 'feasible')
+#: /guidance/leg keys: the segment (NED, m; heading rad NED) and the along-track distance at its start
+LEG_KEYS = ('index', 'start_north', 'start_east', 'end_north', 'end_east', 'length', 'heading_ned', 'along_start')
 
 
 def to_ns(t: Any) -> int:
@@ -57,9 +59,9 @@ def guidance_from_state(msg: Any) -> GuidanceOutput | None:
     """The GuidanceOutput of a /guidance/state message, or None if malformed or not finite."""
     try:
         kv = {v.key: v.value for v in msg.status[0].values}
-        numbers = [float(kv[k]) for k in GUIDANCE_KEYS[3:]]
+        numbers = [float(kv[k]) for k in GUIDANCE_KEYS[2:]]
         out = GuidanceOutput(
-            complete=kv['complete'] == 'True', waypoint=int(kv['waypoint']), mode=Mode(kv['mode']),
+            waypoint=int(kv['waypoint']), mode=Mode(kv['mode']),
             cross_track_error=numbers[0], path_heading=numbers[1], heading_error=numbers[2],
             desired_heading=numbers[3], distance_to_go=numbers[4], reference=(numbers[5], numbers[6]),
             along_track=numbers[7], depth=numbers[8], depth_rate=numbers[9],
@@ -67,6 +69,19 @@ def guidance_from_state(msg: Any) -> GuidanceOutput | None:
     except (IndexError, KeyError, ValueError):
         return None
     return out if all(map(math.isfinite, numbers)) else None
+
+
+def leg_from_state(msg: Any) -> Leg | None:
+    """The Leg of a /guidance/leg message, or None if malformed or not finite."""
+    try:
+        kv = {v.key: v.value for v in msg.status[0].values}
+        n0, e0, n1, e1, length, heading, along = (float(kv[k]) for k in LEG_KEYS[1:])
+        index = int(kv['index'])
+    except (IndexError, KeyError, ValueError):
+        return None
+    if not all(map(math.isfinite, (n0, e0, n1, e1, length, heading, along))):
+        return None
+    return Leg(index, Segment((n0, e0), (n1, e1), length, heading), along)
 
 
 def sliding_from_state(msg: Any) -> SlidingState | None:

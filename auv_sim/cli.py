@@ -10,8 +10,12 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from auv_analysis.errors import AnalysisError
-from auv_sim.errors import AuvSimError
-from auv_sim.scenario import MODES, list_scenarios, load_scenario
+from auv_bag.errors import BagError, BagReadError
+from auv_config.errors import ConfigError
+from auv_config.scenario import MODES, list_scenarios, load_scenario
+from auv_sim.errors import LaunchError
+
+ERRORS = (ConfigError, LaunchError, BagError, BagReadError, AnalysisError)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -19,7 +23,7 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest='command', required=True)
     run = sub.add_parser('run', help='run a scenario')
     run.add_argument('scenario', help='a name under config/scenarios/ or a path to a YAML file')
-    run.add_argument('--sea', help='sea state: calm, current, waves, or a+b combinations')
+    run.add_argument('--sea', help='sea state: calm, current, waves, a+b combinations, or a sea .yaml file')
     run.add_argument('--seed', type=int, help='seed of every random source (default: the scenario\'s)')
     run.add_argument('--bag', type=Path, help='rosbag2 directory to create (default runs/<scenario>-<time>/)')
     run.add_argument('--mode', choices=MODES, default='lockstep')
@@ -111,7 +115,7 @@ def _run(args: argparse.Namespace) -> int:
     recorded = 'recorder' in scenario.nodes and (bag / 'metadata.yaml').exists()
     if scenario.gnc is not None and recorded:
         from auv_analysis.analysis import analyze
-        from auv_analysis.bag import CLOSED_LOOP, read_bag
+        from auv_bag.reader import CLOSED_LOOP, read_bag
 
         run = analyze(read_bag(bag, CLOSED_LOOP)).run
         for line in run.lines() if run is not None else ():
@@ -134,7 +138,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == 'compare':
             return _compare(args.bags, args.out, args.format)
         return _run(args)
-    except (AuvSimError, AnalysisError) as exc:
+    except ERRORS as exc:
         print(f'auv-sim: {exc}', file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -1,15 +1,7 @@
-"""Errors of the auv_gnc tooling: one class per kind of failure a user can cause."""
+"""Errors of the run tools."""
 
 from __future__ import annotations
 
 
-class AuvSimError(Exception):
-    """Base of every error the CLI reports as one line."""
-
-
-class ConfigError(AuvSimError):
-    """A scenario, vehicle or sea file is invalid; the message names the field and range."""
-
-
-class LaunchError(AuvSimError):
-    """A node failed to start or died during a run."""
+class LaunchError(Exception):
+    """A run cannot start (its bag target is taken) or a node failed to start or died."""

@@ -1,7 +1,8 @@
 """Headless runner: the same cores as the node graph, stepped in a plain loop without ROS.
 
 It reproduces lockstep exactly: at step k the sensors are sampled, the command source (the
-open-loop table, or the closed loop of ``auv_sim.autopilot``) answers t_k, the limiter
+open-loop table, or the closed-loop pipeline of ``auv_pipeline``, built by the same
+functions the nodes use) answers t_k, the limiter
 limits it, and the world holds the result over [t_k, t_{k+1}). The run ends when the
 source is done (table duration, last waypoint) or at the time limit. Results are stored in
 arrays preallocated for the whole run.
@@ -13,33 +14,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from auv_analysis.route_metrics import MODE_NAMES
 from auv_analysis.trace import ClosedLoopTrace, RunMetrics, trace_metrics
+from auv_config.gnc import build_closed_loop, build_command
+from auv_config.scenario import Scenario
+from auv_config.world import world_config
 from auv_control.limiter import SaturationRateLimiter
-from auv_dynamics.world import World, WorldConfig
-from auv_sim.autopilot import Autopilot
-from auv_sim.scenario import Scenario
-
-
-def world_config(scenario: Scenario) -> WorldConfig:
-    """The WorldConfig of a scenario."""
-    return WorldConfig(
-        vehicle=scenario.vehicle,
-        dt=scenario.timing.dt,
-        control_period=scenario.timing.control_period,
-        initial=scenario.initial,
-        sensors=scenario.sensors,
-        current=scenario.sea.current,
-        waves=scenario.sea.waves,
-        seed=scenario.seed,
-    )
-
-
-def make_limiter(scenario: Scenario) -> SaturationRateLimiter:
-    """The limiter of a scenario's vehicle, starting from the initial actuator positions."""
-    vehicle = scenario.vehicle
-    initial = scenario.initial.actuators or (0.0,) * len(vehicle.actuators)
-    return SaturationRateLimiter([a.limits for a in vehicle.actuators], initial)
+from auv_dynamics.world import World
+from auv_msgs_py.types import MODE_NAMES
 
 
 @dataclass(frozen=True)
@@ -78,13 +59,13 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
     world = World(world_config(scenario))
     table = scenario.open_loop
     gnc = scenario.gnc
-    autopilot = Autopilot(gnc, scenario.vehicle, scenario.timing.control_period) if gnc is not None else None
-    limiter = make_limiter(scenario)
+    loop = build_closed_loop(gnc, scenario.context, scenario.sensors) if gnc is not None else None
+    limit = loop.command if loop is not None else build_command(None, scenario.context)
     end = min(duration if duration is not None else scenario.duration, scenario.time_limit)
     steps = round(end / scenario.timing.control_period)
     n_act = len(scenario.vehicle.actuators)
     t = np.empty(steps + 1)
-    x = np.empty((steps + 1, 12))
+    x = np.empty((steps + 1, 12))   # the 6-DOF view of the state
     act = np.empty((steps + 1, n_act))
     cmd = np.full((steps + 1, n_act), np.nan)
     nav = np.empty((steps + 1, 12))
@@ -99,12 +80,14 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
     for k in range(steps + 1):
         tk = world.time
         t[k] = tk
-        x[k] = world.plant.x
+        view = world.plant.view()
+        x[k] = view
         act[k] = world.plant.actuators.positions
         sample = world.sample_sensors()
-        if autopilot is not None:
-            out = autopilot(sample, world.plant.x, tk)
+        if loop is not None:
+            out = loop.step(tk, {**sample, 'truth': view})
             if out.guidance is None:
+                complete = out.aborted is None
                 aborted = out.aborted
                 break
             nav[k] = out.nav
@@ -112,30 +95,27 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
             mode[k] = MODE_NAMES.index(out.guidance.mode)
             along[k] = out.guidance.along_track
             depth_ref[k] = out.guidance.depth
-            if out.depth_sliding is not None:
-                sl = out.depth_sliding
+            depth_out = out.outputs.get('depth')
+            if depth_out is not None and depth_out.diagnostics is not None:
+                sl = depth_out.diagnostics
                 sliding[k] = (sl.sigma, sl.phi, sl.equivalent, sl.feasible)
-            if out.command is None:
-                complete = True
-                break
-            wanted = out.command
+            command = out.command
         else:
             assert table is not None
             if table.complete(tk):
                 complete = True
                 break
-            wanted = list(table.command_at(tk))
-        command = limiter(tk, wanted)
+            command = limit(tk, list(table.command_at(tk)))
         cmd[k] = command
         if k < steps:
             world.step(command)
     n = k + 1
     trace = None
-    if autopilot is not None:
+    if loop is not None:
         m = k if complete or aborted else n
         trace = GuidanceTrace(nav[:m], waypoint[:m], mode[:m], along[:m], depth_ref[:m], sliding[:m],
-                              tuple(autopilot.guidance.reached_at))
-    return HeadlessResult(t[:n], x[:n], act[:n], cmd[:n], limiter, complete, trace, aborted)
+                              tuple(loop.mission.switcher.reached_at))
+    return HeadlessResult(t[:n], x[:n], act[:n], cmd[:n], limit.limiter, complete, trace, aborted)
 
 
 def headless_trace(res: HeadlessResult) -> ClosedLoopTrace:
@@ -152,5 +132,5 @@ def headless_trace(res: HeadlessResult) -> ClosedLoopTrace:
 def headless_metrics(res: HeadlessResult, scenario: Scenario) -> RunMetrics:
     """Route and depth metrics of a closed-loop headless run (the same as of its bag)."""
     assert scenario.gnc is not None
-    g = scenario.gnc.guidance
-    return trace_metrics(headless_trace(res), g.route, g.depth_profile)
+    gnc = scenario.gnc
+    return trace_metrics(headless_trace(res), gnc.route.route, getattr(gnc.guidance.params, 'depth_profile', None))

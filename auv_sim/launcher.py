@@ -2,7 +2,8 @@
 watch it, stop it in order, summarise.
 
 Multi-process (default): every node in its own process — ``ros2 run auv_gnc <node>`` when a
-ROS 2 install provides the package, else ``python -m <module>`` — with parameters from the
+ROS 2 install provides the package, else ``python -c`` calling the kind's entry function
+(``auv_msgs_py.node_kinds``) — with parameters from the
 scenario, a fresh ROS_DOMAIN_ID and localhost-only discovery. In-process: the same node
 classes on one EventsExecutor in this process. A monitor node follows /clock,
 /mission/status and /sim/plant_status; the run ends on mission complete/aborted, the
@@ -32,24 +33,14 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock
 
+from auv_config.scenario import Scenario
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_msgs_py.node_kinds import KINDS, RECORDER
 from auv_msgs_py.qos import to_rclpy
 from auv_sim.errors import LaunchError
-from auv_sim.scenario import Scenario
 
-#: Node kind → (console script, module) — the console script is what `ros2 run` starts.
-NODE_MODULES: dict[str, str] = {
-    'plant': 'auv_dynamics.nodes.plant_node',
-    'open_loop': 'auv_control.nodes.open_loop_node',
-    'navigator': 'auv_guidance.nodes.navigator_node',
-    'guidance': 'auv_guidance.nodes.guidance_node',
-    'heading_controller': 'auv_control.nodes.heading_controller_node',
-    'depth_controller': 'auv_control.nodes.depth_controller_node',
-    'limiter': 'auv_control.nodes.limiter_node',
-    'recorder': 'auv_sim.nodes.recorder_node',
-}
-STOP_ORDER_LAST = 'recorder'
+STOP_ORDER_LAST = RECORDER
 
 
 @dataclass(frozen=True)
@@ -117,13 +108,15 @@ def _ros_arg(value: Any) -> str:
 
 
 def node_command(kind: str, params: dict[str, Any]) -> list[str]:
-    """The command line starting one node: `ros2 run` if available, else python -m."""
+    """The command line starting one node: `ros2 run` if available, else its entry function."""
     ros_args = ['--ros-args']
     for k, v in params.items():
         ros_args += ['-p', f'{k}:={_ros_arg(v)}']
     if shutil.which('ros2') and _ros2_has_package():
         return ['ros2', 'run', 'auv_gnc', kind, *ros_args]
-    return [sys.executable, '-m', NODE_MODULES[kind], *ros_args]
+    table = KINDS[kind]
+    stub = f'import sys; from {table.module} import {table.main}; sys.exit({table.main}())'
+    return [sys.executable, '-c', stub, *ros_args]
 
 
 def _ros2_has_package() -> bool:
@@ -204,7 +197,7 @@ def _await_plant_stopped(executor: EventsExecutor, monitor: Monitor, timeout: fl
 
 def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout) -> RunResult:
     """All nodes and the monitor on one EventsExecutor in this process."""
-    from auv_sim.nodes.registry import NODE_CLASSES
+    from auv_ros.registry import node_class
 
     context = Context()
     rclpy.init(context=context, domain_id=fresh_domain_id(), signal_handler_options=SignalHandlerOptions.NO)
@@ -213,7 +206,7 @@ def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdou
     nodes = []
     try:
         for kind in scenario.nodes:
-            node = NODE_CLASSES[kind](context, node_parameters(kind, opts, scenario))
+            node = node_class(kind)(context, node_parameters(kind, opts, scenario))
             nodes.append(node)
             executor.add_node(node)
         monitor = Monitor(context)

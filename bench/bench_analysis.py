@@ -9,10 +9,10 @@ import time
 from pathlib import Path
 
 from auv_analysis.analysis import analyze
-from auv_analysis.bag import read_bag
 from auv_analysis.report import analyze_bag
+from auv_bag.reader import read_bag
+from auv_config.scenario import load_scenario
 from auv_sim.launcher import RunOptions, run_in_process
-from auv_sim.scenario import load_scenario
 
 
 def main() -> None:

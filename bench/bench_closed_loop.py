@@ -15,9 +15,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from auv_config.scenario import load_scenario
 from auv_sim.headless import run_headless
 from auv_sim.launcher import RunOptions, run_in_process
-from auv_sim.scenario import load_scenario
 
 
 def bench(name: str) -> None:

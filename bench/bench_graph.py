@@ -16,8 +16,8 @@ import threading
 import time
 from pathlib import Path
 
+from auv_config.scenario import load_scenario
 from auv_sim.launcher import RunOptions, run_in_process
-from auv_sim.scenario import load_scenario
 
 
 def _rss_mib() -> float:

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import time
 
+from auv_config.scenario import load_scenario
 from auv_sim.headless import run_headless
-from auv_sim.scenario import load_scenario
 
 
 def main() -> None:

@@ -15,14 +15,14 @@ import pytest
 from rclpy.serialization import serialize_message
 
 from auv_analysis.analysis import analyze, profile_from_reference
-from auv_analysis.bag import read_bag
-from auv_analysis.errors import BagReadError
 from auv_analysis.report import analyze_bag, compare_bags
-from auv_guidance.depth_profile import DepthProfile
-from auv_guidance.los_cte import GuidanceOutput, Mode
+from auv_bag.errors import BagReadError
+from auv_bag.reader import read_bag
+from auv_bag.writer import BagWriter
 from auv_msgs_py import messages as mm
 from auv_msgs_py import topics as tp
-from auv_sim.bag import BagWriter
+from auv_msgs_py.depth_profile import DepthProfile
+from auv_msgs_py.types import GuidanceOutput, Mode
 
 DT_NS = 50_000_000
 TOPICS = (tp.TRUTH_ODOM, tp.NAV_ODOM, tp.GUIDANCE_STATE, tp.MISSION_PATH, tp.MISSION_STATUS, tp.ACTUATOR_STATE)
@@ -45,14 +45,14 @@ def _write_run(path: Path, east: float = 2.0, depth_at=lambda t: 10.0, reference
         x = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, north, east, depth_at(t), 0.0, 0.0, 0.0]
         put(tp.TRUTH_ODOM, t_ns, mm.odometry(t_ns, x))
         put(tp.NAV_ODOM, t_ns, mm.odometry(t_ns, x))
-        g = GuidanceOutput(False, 1, Mode.CTE, east, 0.0, 0.0, 0.0, 100.0 - north, (north, 0.0), north,
+        g = GuidanceOutput(1, Mode.CTE, east, 0.0, 0.0, 0.0, 100.0 - north, (north, 0.0), north,
                            reference_at(north), 0.0)
         state = mm.guidance_state(t_ns, g)
         if not vertical:   # the contract before the depth reference joined /guidance/state
             state.status[0].values = [v for v in state.status[0].values
                                       if v.key not in ('along_track', 'depth_reference', 'depth_reference_rate')]
         put(tp.GUIDANCE_STATE, t_ns, state)
-        put(tp.ACTUATOR_STATE, t_ns, mm.joint_state(t_ns, ('rudder', 'propeller'), (True, False),
+        put(tp.ACTUATOR_STATE, t_ns, mm.joint_state(t_ns, ('rudder', 'propeller'), ('position', 'velocity'),
                                                     (0.01 * math.sin(t), 125.0)))
     put(tp.MISSION_STATUS, steps * DT_NS, mm.status('mission', tp.COMPLETE, 'last waypoint reached'))
     bag.close()
@@ -156,8 +156,8 @@ def test_compare_puts_runs_side_by_side(tmp_path: Path) -> None:
 
 
 def test_fast_cdr_readers_agree_with_rosbags() -> None:
-    from auv_analysis import cdr
-    from auv_analysis.bag import TYPESTORE
+    from auv_bag import cdr
+    from auv_bag.reader import TYPESTORE
 
     x = [1.5, -0.1, 0.02, 0.01, -0.03, 0.2, 10.0, -5.0, 30.0, 0.05, -0.1, 2.0]
     raw = serialize_message(mm.odometry(123_456_789_012, x, covariance=[0.1 * i for i in range(36)]))
@@ -166,10 +166,10 @@ def test_fast_cdr_readers_agree_with_rosbags() -> None:
     p, o, lin, ang = ref.pose.pose.position, ref.pose.pose.orientation, ref.twist.twist.linear, ref.twist.twist.angular
     assert t == 123_456_789_012
     assert pose == (p.x, p.y, p.z, o.x, o.y, o.z, o.w) and twist == (lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
-    raw = serialize_message(mm.joint_state(5, ('rudder', 'stern_plane', 'propeller'), (True, True, False),
-                                           (0.1, -0.2, 125.0)))
+    raw = serialize_message(mm.joint_state(5, ('rudder', 'stern_plane', 'propeller'),
+                                           ('position', 'position', 'velocity'), (0.1, -0.2, 125.0)))
     assert cdr.joint_state(raw) == (5, ('rudder', 'stern_plane', 'propeller'), (0.1, -0.2, 0.0), (0.0, 0.0, 125.0))
-    g = GuidanceOutput(False, 3, Mode.LOS, 1.25, 0.5, -0.7, 0.1, 42.0, (1.0, 2.0), 300.5, 20.0, -0.01)
+    g = GuidanceOutput(3, Mode.LOS, 1.25, 0.5, -0.7, 0.1, 42.0, (1.0, 2.0), 300.5, 20.0, -0.01)
     raw = serialize_message(mm.guidance_state(7, g))
     ref = TYPESTORE.deserialize_cdr(raw, 'diagnostic_msgs/msg/DiagnosticArray')
     assert cdr.diagnostic_values(raw) == (7, {v.key: v.value for v in ref.status[0].values})

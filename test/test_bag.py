@@ -11,16 +11,16 @@ from rclpy.serialization import serialize_message
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
+from auv_bag.writer import BagWriter, header_stamp_ns
 from auv_msgs_py import messages as mm
 from auv_msgs_py import topics as tp
-from auv_sim.bag import BagWriter, header_stamp_ns
 
 
 def _write(path: Path) -> None:
     bag = BagWriter(path, [tp.ACTUATOR_COMMAND, tp.TRUTH_ODOM, tp.MISSION_STATUS])
     for k in range(5):
         t = k * 50_000_000
-        cmd = serialize_message(mm.joint_state(t, ['rudder', 'propeller'], [True, False], [0.1 * k, 125.0]))
+        cmd = serialize_message(mm.joint_state(t, ['rudder', 'propeller'], ['position', 'velocity'], [0.1 * k, 125.0]))
         assert header_stamp_ns(cmd) == t
         bag.write('/actuators/command', t, cmd)
         state = [1.5, 0.0, 0.0, 0.0, 0.0, 0.0, float(k), 0.0, 30.0, 0.0, 0.0, 0.0]

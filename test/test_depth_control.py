@@ -9,18 +9,22 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from auv_config.scenario import load_scenario
+from auv_config.vehicles import load_vehicle
 from auv_control.depth_smc import DepthSmc, DepthSmcParams, SurfaceDesign
 from auv_control.diving_model import DivingModel
-from auv_guidance.los_cte import GuidanceOutput, Mode
+from auv_dynamics.nps_auv2 import diving_derivatives
+from auv_dynamics.vehicle import Limits
+from auv_msgs_py.types import GuidanceOutput, Mode
 from auv_sim.headless import run_headless
-from auv_sim.scenario import load_scenario, load_vehicle
 
-MODEL = DivingModel.from_vehicle(load_vehicle('nps_auv2'), 1.8)
+DIVING = diving_derivatives(load_vehicle('nps_auv2'))
+MODEL = DivingModel.from_derivatives(DIVING, 1.8)
 POLES = (0.0, -0.3, -0.4, -0.5)
 
 
 def _guidance(depth: float, rate: float = 0.0) -> GuidanceOutput:
-    return GuidanceOutput(False, 1, Mode.CTE, 0.0, 0.0, 0.0, 0.0, 100.0, (0.0, 0.0), 0.0, depth, rate)
+    return GuidanceOutput(1, Mode.CTE, 0.0, 0.0, 0.0, 0.0, 100.0, (0.0, 0.0), 0.0, depth, rate)
 
 
 def _x(depth: float, w: float = 0.0, q: float = 0.0, theta: float = 0.0) -> list[float]:
@@ -54,33 +58,35 @@ def test_unusable_poles_are_refused(poles: tuple[float, ...]) -> None:
 
 
 def test_reaching_law_inside_and_outside_the_layer() -> None:
-    p = DepthSmcParams(MODEL, POLES, eta=0.8, phi0=3.0, rate=10.0)  # rate wide: amplitude alone binds
-    law = DepthSmc(p)
+    p = DepthSmcParams(MODEL, POLES, eta=0.8, phi0=3.0,                 # rate wide: amplitude alone binds
+                       limits=Limits.symmetric(DepthSmcParams(MODEL).limits.high, 10.0))
+    law = DepthSmc(p, 'stern_plane')
     hb = law.design.hb
     inside = law(_x(41.0), _guidance(40.0))                     # σ = 1 m < φ0: linear part of sat
-    assert inside.sliding.sigma == pytest.approx(1.0)
-    assert inside.sliding.phi == 3.0
-    assert inside.angle == pytest.approx(-0.8 * 1.0 / (hb * 3.0))
-    outside = DepthSmc(p)(_x(50.0), _guidance(40.0))           # σ = 10 m: sat = 1, φ follows |σ| (45)
-    assert outside.sliding.phi == pytest.approx(10.0)
-    assert outside.angle == pytest.approx(-0.8 / hb) and outside.angle < 0  # too deep: nose up
-    assert outside.sliding.feasible
-    rate = DepthSmc(p)(_x(39.0, theta=0.2), _guidance(40.0, rate=0.3))   # Ḋ_d enters as Ḋ_d/(hᵀb)
-    assert rate.sliding.equivalent == pytest.approx(-law.design.k[2] * 0.2 + 0.3 / hb)
+    assert inside.diagnostics.sigma == pytest.approx(1.0)
+    assert inside.diagnostics.phi == 3.0
+    assert inside.commands['stern_plane'] == pytest.approx(-0.8 * 1.0 / (hb * 3.0))
+    outside = DepthSmc(p, 'stern_plane')(_x(50.0), _guidance(40.0))           # σ = 10 m: sat = 1, φ follows |σ| (45)
+    assert outside.diagnostics.phi == pytest.approx(10.0)
+    plane = outside.commands['stern_plane']
+    assert plane == pytest.approx(-0.8 / hb) and plane < 0  # too deep: nose up
+    assert outside.diagnostics.feasible
+    rate = DepthSmc(p, 'stern_plane')(_x(39.0, theta=0.2), _guidance(40.0, rate=0.3))   # Ḋ_d enters as Ḋ_d/(hᵀb)
+    assert rate.diagnostics.equivalent == pytest.approx(-law.design.k[2] * 0.2 + 0.3 / hb)
 
 
 def test_boundary_layer_widens_to_keep_the_command_within_amplitude_and_rate() -> None:
     p = DepthSmcParams(MODEL, POLES, eta=5.0, phi0=1.0)        # a reaching term far beyond the limits
-    law = DepthSmc(p)
-    window = p.rate * p.period
+    law = DepthSmc(p, 'stern_plane')
+    window = p.limits.rate_high * p.period
     first = law(_x(80.0), _guidance(40.0))                      # a 40 m step from rest
-    assert first.sliding.feasible and first.sliding.phi > 40.0
-    assert first.angle == pytest.approx(-window)                # as far as the rate allows in one step
+    assert first.diagnostics.feasible and first.diagnostics.phi > 40.0
+    assert first.commands['stern_plane'] == pytest.approx(-window)  # as far as the rate allows in one step
     out = first
     for _ in range(200):                                        # held state: walks to the amplitude limit
         prev, out = out, law(_x(80.0), _guidance(40.0))
-        assert abs(out.angle - prev.angle) <= window + 1e-12
-    assert out.angle == pytest.approx(-p.amplitude)
+        assert abs(out.commands['stern_plane'] - prev.commands['stern_plane']) <= window + 1e-12
+    assert out.commands['stern_plane'] == pytest.approx(p.limits.low)
 
 
 def test_boundary_layer_satisfies_45_to_47_over_a_recorded_z_run() -> None:
@@ -90,15 +96,17 @@ def test_boundary_layer_satisfies_45_to_47_over_a_recorded_z_run() -> None:
     res = run_headless(sc, duration=300.0)
     g = res.guidance
     sigma, phi, equivalent, feasible = g.sliding.T
-    p = sc.gnc.depth
-    law = DepthSmc(p)
+    p, joint = sc.gnc.controllers['depth'].params
+    law = DepthSmc(p, joint)
     assert np.all(phi >= np.maximum(p.phi0, np.abs(sigma)))                          # (45)
     command = equivalent - p.eta * sigma / (law.design.hb * phi)
-    stern = sc.vehicle.actuator_names.index('stern_plane')
+    stern = sc.vehicle.actuator_names.index(joint)
     previous = np.concatenate(([p.initial], res.commands[: len(command) - 1, stern]))
     ok = feasible == 1.0
-    assert np.all(np.abs(command[ok]) <= p.amplitude + 1e-12)                         # (46)
-    assert np.all(np.abs(command[ok] - previous[ok]) <= p.rate * p.period + 1e-12)    # (47)
+    lim = p.limits
+    assert np.all((command[ok] >= lim.low - 1e-12) & (command[ok] <= lim.high + 1e-12))          # (46)
+    step = command[ok] - previous[ok]
+    assert np.all((step >= lim.rate_low * p.period - 1e-12) & (step <= lim.rate_high * p.period + 1e-12))  # (47)
     assert np.mean(ok) > 0.999
     assert np.all(np.abs(res.actuators[:, stern]) <= math.radians(60.0) + 1e-12)
 
@@ -106,7 +114,7 @@ def test_boundary_layer_satisfies_45_to_47_over_a_recorded_z_run() -> None:
 def test_the_integral_surface_places_five_poles_and_removes_the_current_offset() -> None:
     """Optional ξ = ∫(D - D_d) dt: five poles; in current (vertical component ≈ 0.07 m/s) the
     plain surface settles ~1 m off the 10 m level, the integral one within ~0.3 m RMS."""
-    model = DivingModel.from_vehicle(load_vehicle('nps_auv2'), 1.5, integral=True)
+    model = DivingModel.from_derivatives(DIVING, 1.5, integral=True)
     poles = (0.0, -0.2, -0.3, -0.4, -0.5)
     d = SurfaceDesign.place(model, poles)
     ac = model.a - np.outer(model.b, d.k)
@@ -115,10 +123,12 @@ def test_the_integral_surface_places_five_poles_and_removes_the_current_offset()
     rms = {}
     for integral in (False, True):
         sc = load_scenario('gao2012_3d', sea='current')
-        depth = sc.gnc.depth
+        component = sc.gnc.controllers['depth']
+        depth, joint = component.params
         if integral:
             depth = replace(depth, model=model, poles=poles)
-        sc = replace(sc, gnc=replace(sc.gnc, depth=depth))
+        controllers = {**sc.gnc.controllers, 'depth': replace(component, params=(depth, joint))}
+        sc = replace(sc, gnc=replace(sc.gnc, controllers=controllers))
         res = run_headless(sc, duration=170.0)            # the first level leg, before the step
         late = res.t > 100.0
         rms[integral] = float(np.sqrt(np.mean((res.x[late, 8] - 10.0) ** 2)))

@@ -16,11 +16,11 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
 from auv_analysis.analysis import analyze, closed_loop_trace
-from auv_analysis.bag import read_bag
+from auv_bag.reader import read_bag
+from auv_config.scenario import load_scenario
 from auv_msgs_py import topics as tp
 from auv_sim.headless import headless_metrics, run_headless
 from auv_sim.launcher import RunOptions, run_in_process
-from auv_sim.scenario import load_scenario
 
 pytestmark = pytest.mark.graph
 Z_DEPTH = Path(__file__).resolve().parents[1] / 'config' / 'scenarios' / 'gao2012_z_depth.yaml'
@@ -33,7 +33,7 @@ def _one_step(tmp_path: Path) -> Path:
     data['time_limit'] = 150.0
     gnc = data['command_source']
     gnc['duration'] = 120.0
-    gnc['guidance']['waypoints'] = [[0, 0], [200, 0]]
+    gnc['route']['waypoints'] = [[0, 0], [200, 0]]
     gnc['guidance']['depth_profile'] = [[0, 40], [20, 40], [20, 30]]   # 10 m up after 20 m
     path = tmp_path / 'depth_step.yaml'
     path.write_text(yaml.safe_dump(data))
@@ -76,7 +76,7 @@ def test_silent_depth_sensor_aborts_and_puts_the_planes_to_rise(tmp_path: Path) 
     mission naming it, the limiter drives the stern plane towards the safe -15° (nose up)."""
     path = _one_step(tmp_path)
     data = yaml.safe_load(path.read_text())
-    data['sensors'] = {'depth_until': 3.0}
+    data['sensors'] = {'depth': {'until': 3.0}}
     data['timing']['step_timeout'] = 0.2
     data['command_source']['navigation']['stale_timeout'] = 0.5
     path.write_text(yaml.safe_dump(data))
@@ -98,7 +98,7 @@ def test_silent_depth_sensor_aborts_and_puts_the_planes_to_rise(tmp_path: Path) 
     assert t[-1] > 3.5
     assert stern[-1] == pytest.approx(max(math.radians(-15.0), stern[-2] - math.radians(20.0) * (t[-1] - t[-2])))
     headless = run_headless(scenario)
-    assert not headless.complete and headless.aborted == result.mission['reason'].removeprefix('navigator: ')
+    assert not headless.complete and headless.aborted == result.mission['reason']   # the same reason, prefix and all
 
 
 def test_run_with_analyze_writes_the_analysis_beside_the_bag(tmp_path: Path) -> None:

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from auv_analysis.trace import RunMetrics
+from auv_config.scenario import load_scenario
 from auv_sim.headless import HeadlessResult, headless_metrics, run_headless
-from auv_sim.scenario import load_scenario
 
 pytestmark = pytest.mark.slow
 RATE = math.radians(20.0)

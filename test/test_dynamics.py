@@ -10,12 +10,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from auv_config.scenario import load_scenario
+from auv_config.vehicles import load_vehicle
+from auv_config.world import world_config
 from auv_dynamics.current import CurrentParams
 from auv_dynamics.nps_auv2 import make_dynamics, mass_matrix
 from auv_dynamics.plant import InitialState, Plant
 from auv_dynamics.world import World
-from auv_sim.headless import world_config
-from auv_sim.scenario import load_scenario, load_vehicle
 
 _NPS = load_vehicle('nps_auv2')
 #: exactly neutral (W = B to the last bit), so "at rest stays at rest" can be asserted tightly
@@ -108,8 +109,8 @@ def test_actuators_never_exceed_hard_limits() -> None:
         cmd = rng.uniform(-5.0, 5.0, 4) * np.array([1, 1, 1, 100])
         p.advance(cmd, 1)
         for x, x0, lim in zip(p.actuators.positions, prev, limits, strict=True):
-            assert abs(x) <= lim.amplitude + 1e-12
-            assert abs(x - x0) <= lim.rate * 0.01 + 1e-12
+            assert lim.low - 1e-12 <= x <= lim.high + 1e-12
+            assert lim.rate_low * 0.01 - 1e-12 <= x - x0 <= lim.rate_high * 0.01 + 1e-12
         prev = list(p.actuators.positions)
 
 

@@ -20,15 +20,15 @@ from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import JointState
 
 from auv_analysis.analysis import analyze, closed_loop_trace
-from auv_analysis.bag import read_bag
+from auv_bag.reader import read_bag
+from auv_config.scenario import load_scenario
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
 from auv_msgs_py.qos import to_rclpy
+from auv_ros.registry import node_class
 from auv_sim.headless import headless_metrics, run_headless
 from auv_sim.launcher import RunOptions, run_in_process
-from auv_sim.nodes.registry import NODE_CLASSES
-from auv_sim.scenario import load_scenario
 
 pytestmark = pytest.mark.graph
 S_ROUTE = Path(__file__).resolve().parents[1] / 'config' / 'scenarios' / 'gao2012_s_route.yaml'
@@ -56,7 +56,7 @@ def test_s_route_in_process_equals_headless(tmp_path: Path) -> None:
 def _short_route(tmp_path: Path) -> Path:
     data = yaml.safe_load(S_ROUTE.read_text())
     data['timing']['step_timeout'] = 0.2
-    data['nodes'] = ['plant', 'guidance', 'heading_controller', 'depth_controller', 'limiter']
+    data['nodes'] = ['plant', 'waypoint_switcher', 'guidance', 'heading_controller', 'depth_controller', 'limiter']
     data['command_source']['navigation']['stale_timeout'] = 0.5
     path = tmp_path / 'route.yaml'
     path.write_text(yaml.safe_dump(data))
@@ -69,8 +69,8 @@ def test_stale_navigation_aborts_the_mission_and_commands_the_failsafe(tmp_path:
     context = Context()
     rclpy.init(context=context, domain_id=78, signal_handler_options=SignalHandlerOptions.NO)
     executor = EventsExecutor(context=context)
-    kinds = ('plant', 'guidance', 'heading_controller', 'depth_controller', 'limiter')
-    nodes = {k: NODE_CLASSES[k](context, {'scenario': str(path), 'use_sim_time': k != 'plant'}) for k in kinds}
+    kinds = ('plant', 'waypoint_switcher', 'guidance', 'heading_controller', 'depth_controller', 'limiter')
+    nodes = {k: node_class(k)(context, {'scenario': str(path), 'use_sim_time': k != 'plant'}) for k in kinds}
     probe = rclpy.create_node('probe', context=context)
     nav = probe.create_publisher(Odometry, tp.NAV_ODOM.name, to_rclpy(tp.NAV_ODOM.qos))
     mission: list[DiagnosticStatus] = []
@@ -104,9 +104,9 @@ def test_stale_navigation_aborts_the_mission_and_commands_the_failsafe(tmp_path:
         assert nodes['guidance'].rejected == 1 and nodes['heading_controller'].rejected == 1
         assert nodes['limiter'].failsafe
         before, last = mm.command_from_joint_state(commands[-2], nodes['limiter'].joint_names,
-                                                   nodes['limiter'].joint_fins, [0.0] * 4), \
+                                                   nodes['limiter'].joint_fields, [0.0] * 4), \
             mm.command_from_joint_state(commands[-1], nodes['limiter'].joint_names,
-                                        nodes['limiter'].joint_fins, [0.0] * 4)
+                                        nodes['limiter'].joint_fields, [0.0] * 4)
         elapsed = (mp.to_ns(commands[-1].header.stamp) - mp.to_ns(commands[-2].header.stamp)) / 1e9
         assert elapsed > 0.5                                             # the steps without nav
         assert last[3] == pytest.approx(max(30.0, before[3] - 50.0 * elapsed))  # ramps to the safe 30 rad/s

@@ -17,12 +17,12 @@ from rclpy.signals import SignalHandlerOptions
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
+from auv_config.scenario import load_scenario
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
+from auv_ros.registry import node_class
 from auv_sim.headless import run_headless
 from auv_sim.launcher import RunOptions, run_in_process
-from auv_sim.nodes.registry import NODE_CLASSES
-from auv_sim.scenario import load_scenario
 
 pytestmark = pytest.mark.graph
 
@@ -97,7 +97,7 @@ def test_nodes_on_own_executor_answer_lockstep(short_scenario) -> None:
     context = Context()
     rclpy.init(context=context, domain_id=77, signal_handler_options=SignalHandlerOptions.NO)
     executor = EventsExecutor(context=context)
-    nodes = [NODE_CLASSES[k](context, {'scenario': str(path), 'use_sim_time': k != 'plant'})
+    nodes = [node_class(k)(context, {'scenario': str(path), 'use_sim_time': k != 'plant'})
              for k in ('plant', 'open_loop', 'limiter')]
     probe = rclpy.create_node('probe', context=context)
     seen: list[Odometry] = []

@@ -6,11 +6,12 @@ import math
 
 import pytest
 
-from auv_guidance.depth_profile import DepthProfile
-from auv_guidance.geometry import cross_track_error, distance_to_go, heading_error, los_heading, los_point
-from auv_guidance.los_cte import GuidanceParams, LosCteGuidance, Mode
-from auv_guidance.route import Route
-from auv_guidance.switching import SwitchParams, SwitchRule, reached
+from auv_guidance.geometry import heading_error, los_heading, los_point
+from auv_guidance.los_cte import GuidanceParams, LosCteGuidance
+from auv_guidance.waypoint_switcher import RouteParams, SwitchParams, SwitchRule, WaypointSwitcher, reached
+from auv_msgs_py.depth_profile import DepthProfile
+from auv_msgs_py.mission import Route, cross_track_error, distance_to_go
+from auv_msgs_py.types import GuidanceOutput, Mode
 
 NORTH = Route.from_points([(0.0, 0.0), (100.0, 0.0)]).segments[0]
 EAST = Route.from_points([(0.0, 0.0), (0.0, 100.0)]).segments[0]
@@ -74,14 +75,26 @@ def _state(n: float, e: float, psi_deg: float) -> list[float]:
 
 def test_mode_hysteresis_and_waypoint_sequence() -> None:
     route = Route.from_points([(0.0, 0.0), (100.0, 0.0), (100.0, 100.0)])
-    g = LosCteGuidance(GuidanceParams(route, SwitchParams(SwitchRule.RADIUS, 5.0), DepthProfile.constant(5.0)))
-    assert g.update(_state(10.0, 0.0, 39.0)).mode is Mode.CTE
-    out = g.update(_state(10.0, 0.0, 41.0))
+    switcher = WaypointSwitcher(RouteParams(route, SwitchParams(SwitchRule.RADIUS, 5.0)))
+    guidance = LosCteGuidance(GuidanceParams(DepthProfile.constant(5.0)))
+
+    def update(x: list[float]) -> GuidanceOutput | None:
+        """One step: the switcher picks the leg, the guidance follows it (None: route complete)."""
+        leg = switcher.update((x[6], x[7]))
+        return None if leg is None else guidance.update(x, leg)
+
+    def step(x: list[float]) -> GuidanceOutput:
+        out = update(x)
+        assert out is not None
+        return out
+
+    assert step(_state(10.0, 0.0, 39.0)).mode is Mode.CTE
+    out = step(_state(10.0, 0.0, 41.0))
     assert out.mode is Mode.LOS and out.desired_heading == pytest.approx(math.atan2(0.0, 15.0))
-    assert g.update(_state(10.0, 0.0, 35.0)).mode is Mode.LOS   # inside the band: stays
-    assert g.update(_state(10.0, 0.0, 29.0)).mode is Mode.CTE
-    out = g.update(_state(97.0, 1.0, 0.0))                        # inside R_w of waypoint 1
+    assert step(_state(10.0, 0.0, 35.0)).mode is Mode.LOS   # inside the band: stays
+    assert step(_state(10.0, 0.0, 29.0)).mode is Mode.CTE
+    out = step(_state(97.0, 1.0, 0.0))                        # inside R_w of waypoint 1
     assert out.waypoint == 2 and out.mode is Mode.LOS              # 90° turn ahead: LOS
     assert out.heading_error == pytest.approx(-math.pi / 2)
-    assert g.update(_state(100.0, 97.0, 90.0)).complete
-    assert g.reached_at == [4, 5]
+    assert update(_state(100.0, 97.0, 90.0)) is None          # complete
+    assert switcher.reached_at == [4, 5]

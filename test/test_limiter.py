@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from auv_control.limiter import SaturationRateLimiter
 from auv_dynamics.vehicle import Limits
 
-LIMITS = [Limits(math.pi / 3, math.radians(20.0)), Limits(157.08, 50.0)]
+LIMITS = [Limits.symmetric(math.pi / 3, math.radians(20.0)), Limits.symmetric(157.08, 50.0)]
 commands = st.lists(
     st.tuples(st.floats(0.001, 1.0), st.one_of(st.floats(-1e6, 1e6), st.just(math.nan), st.just(math.inf)),
               st.floats(-1e6, 1e6)),
@@ -28,8 +28,8 @@ def test_output_within_amplitude_and_rate(seq: list[tuple[float, float, float]])
         out = lim(t, (a, b))
         for y, y0, limit in zip(out, prev, LIMITS, strict=True):
             assert math.isfinite(y)
-            assert abs(y) <= limit.amplitude + 1e-12
-            assert abs(y - y0) <= limit.rate * dt + 1e-9
+            assert limit.low - 1e-12 <= y <= limit.high + 1e-12
+            assert limit.rate_low * dt - 1e-9 <= y - y0 <= limit.rate_high * dt + 1e-9
         prev = out
 
 

@@ -6,9 +6,10 @@ import math
 
 import pytest
 
-from auv_dynamics.sensors import ATMOSPHERE_PA, DepthReading, DvlReading, ImuReading
+from auv_dynamics.sensors import ATMOSPHERE_PA
 from auv_guidance.dead_reckoning import DeadReckoning, DeadReckoningParams
-from auv_sim.nodes.stamp_sync import StampSync
+from auv_msgs_py.types import DepthReading, DvlReading, ImuReading
+from auv_ros.stamp_sync import StampSync
 
 
 def test_perfect_sensors_integrate_a_straight_track() -> None:
@@ -17,8 +18,8 @@ def test_perfect_sensors_integrate_a_straight_track() -> None:
     imu = ImuReading((0.0, 0.0, math.radians(30.0)), (0.0, 0.0, 0.0), (0.0, 0.0, -9.81))
     x = []
     for k in range(2001):
-        x = dr.update(imu, DvlReading((1.5, 0.0, 0.0)) if k % 4 == 0 else None,
-                      DepthReading(ATMOSPHERE_PA + 1025.0 * 9.81 * 7.0) if k % 2 == 0 else None)
+        x = dr.update({'imu': imu, 'dvl': DvlReading((1.5, 0.0, 0.0)) if k % 4 == 0 else None,
+                       'depth': DepthReading(ATMOSPHERE_PA + 1025.0 * 9.81 * 7.0) if k % 2 == 0 else None})
     assert x[6] == pytest.approx(10.0 + 150.0 * math.cos(math.radians(30.0)), abs=1e-9)
     assert x[7] == pytest.approx(-5.0 + 150.0 * math.sin(math.radians(30.0)), abs=1e-9)
     assert x[8] == pytest.approx(7.0)

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from auv_analysis.route_metrics import RouteMetrics
+from auv_config.scenario import load_scenario
 from auv_sim.headless import HeadlessResult, headless_metrics, run_headless
-from auv_sim.scenario import load_scenario
 
 pytestmark = pytest.mark.slow
 SEAS = ('calm', 'current', 'waves')

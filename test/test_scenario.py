@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from auv_sim.errors import ConfigError
-from auv_sim.scenario import list_scenarios, load_scenario
+from auv_config.errors import ConfigError
+from auv_config.scenario import list_scenarios, load_scenario
 
 BASE = yaml.safe_load((Path(__file__).parents[1] / 'config/scenarios/turning_circle.yaml').read_text())
 
@@ -43,7 +43,8 @@ def test_every_shipped_scenario_loads_in_every_sea() -> None:
 def test_degrees_become_radians() -> None:
     sc = load_scenario('turning_circle')
     assert sc.open_loop.rows[1][0] == pytest.approx(math.radians(20.0))
-    assert sc.vehicle.actuator('rudder').limits.amplitude == pytest.approx(math.pi / 3)
+    rudder = sc.vehicle.actuator('rudder').limits
+    assert (rudder.low, rudder.high) == pytest.approx((-math.pi / 3, math.pi / 3))
 
 
 @pytest.mark.parametrize(('changes', 'message'), [
@@ -113,13 +114,16 @@ Z_DEPTH = yaml.safe_load((Path(__file__).parents[1] / 'config/scenarios/gao2012_
     ({'command_source__guidance__depth_profile': [[0, 80], [250, 80], [250, 40], [250, 60]]},
      r'depth_profile: point 3: three points at distance 250 m'),
     ({'command_source__guidance__depth_profile': []}, r'depth_profile: must be a list of at least 1'),
-    ({'command_source__depth__poles': [0, -0.3, 0.4, -0.5]}, r'depth\.poles: poles must be one at 0 and the others <'),
-    ({'command_source__depth__poles': [-0.2, -0.3, -0.4, -0.5]}, r'depth\.poles: poles must be one at 0'),
-    ({'command_source__depth__poles': [0, -0.3, -0.4]}, r'depth\.poles: need 4 poles'),
-    ({'command_source__depth__poles': [0, -0.3, -0.3, -0.5]}, r'depth\.poles: poles must be distinct'),
-    ({'command_source__depth__eta': 0.0}, r'command_source\.depth\.eta: must be a finite number > 0'),
-    ({'command_source__depth__phi_max': 0.5}, r'depth\.phi_max: must be a finite number >= 3, got 0\.5'),
-    ({'command_source__depth__k_z': 0.5}, r'depth\.k_z: unknown field; allowed: type, design_speed, poles'),
+    ({'command_source__controllers__depth__poles': [0, -0.3, 0.4, -0.5]},
+     r'depth\.poles: poles must be one at 0 and the others <'),
+    ({'command_source__controllers__depth__poles': [-0.2, -0.3, -0.4, -0.5]}, r'depth\.poles: poles must be one at 0'),
+    ({'command_source__controllers__depth__poles': [0, -0.3, -0.4]}, r'depth\.poles: need 4 poles'),
+    ({'command_source__controllers__depth__poles': [0, -0.3, -0.3, -0.5]}, r'depth\.poles: poles must be distinct'),
+    ({'command_source__controllers__depth__eta': 0.0},
+     r'command_source\.controllers\.depth\.eta: must be a finite number > 0'),
+    ({'command_source__controllers__depth__phi_max': 0.5}, r'depth\.phi_max: must be a finite number >= 3, got 0\.5'),
+    ({'command_source__controllers__depth__k_z': 0.5},
+     r'depth\.k_z: unknown field; allowed: type, design_speed, poles'),
 ])
 def test_bad_depth_scenarios_name_the_field(tmp_path: Path, changes: dict, message: str) -> None:
     with pytest.raises(ConfigError, match=message):
@@ -130,24 +134,26 @@ S_ROUTE = yaml.safe_load((Path(__file__).parents[1] / 'config/scenarios/gao2012_
 
 
 @pytest.mark.parametrize(('changes', 'message'), [
-    ({'command_source__guidance__waypoints': [[0, 0], ['nan', 1]]},
-     r'command_source\.guidance\.waypoints\[1\]\[0\]: must be a finite number'),
-    ({'command_source__guidance__waypoints': [[0, 0], [math.inf, 1]]},
-     r'command_source\.guidance\.waypoints\[1\]\[0\]: must be a finite number'),
-    ({'command_source__guidance__waypoints': [[0, 0]]}, r'waypoints: must be a list of at least 2 \[north, east\]'),
-    ({'command_source__guidance__waypoints': [[0, 0], [5, 5], [5, 5]]}, r'waypoints: segment 2 .* zero length'),
-    ({'command_source__guidance__switching__threshold': 0.0}, r'switching\.threshold: must be a finite number > 0'),
-    ({'command_source__guidance__switching__rule': 'nearest'}, r'switching\.rule: must be one of radius, projection'),
-    ({'command_source__heading__eta1': -0.1}, r'command_source\.heading\.eta1: must be a finite number > 0'),
-    ({'command_source__heading__lam': 0.0}, r'command_source\.heading\.lam: must be a finite number > 0'),
+    ({'command_source__route__waypoints': [[0, 0], ['nan', 1]]},
+     r'command_source\.route\.waypoints\[1\]\[0\]: must be a finite number'),
+    ({'command_source__route__waypoints': [[0, 0], [math.inf, 1]]},
+     r'command_source\.route\.waypoints\[1\]\[0\]: must be a finite number'),
+    ({'command_source__route__waypoints': [[0, 0]]}, r'waypoints: must be a list of at least 2 \[north, east\]'),
+    ({'command_source__route__waypoints': [[0, 0], [5, 5], [5, 5]]}, r'waypoints: segment 2 .* zero length'),
+    ({'command_source__route__switching__threshold': 0.0}, r'switching\.threshold: must be a finite number > 0'),
+    ({'command_source__route__switching__rule': 'nearest'}, r'switching\.rule: must be one of radius, projection'),
+    ({'command_source__controllers__heading__eta1': -0.1},
+     r'command_source\.controllers\.heading\.eta1: must be a finite number > 0'),
+    ({'command_source__controllers__heading__lam': 0.0},
+     r'command_source\.controllers\.heading\.lam: must be a finite number > 0'),
     ({'command_source__guidance__los_exit_deg': 50.0}, r'los_exit_deg: must be a finite number in \(0, 40\]'),
     ({'command_source__fixed__propeller': 500.0}, r'fixed\.propeller: must be a finite number in \[-157\.08'),
     ({'nodes': ['plant', 'open_loop']}, r'nodes: must be a list of plant, navigator'),
 ])
 def test_bad_closed_loop_scenarios_name_the_field(tmp_path: Path, changes: dict, message: str) -> None:
     data = _with(S_ROUTE, **changes)
-    if 'command_source__guidance__waypoints' in changes and ['nan', 1] in data['command_source']['guidance'][
+    if 'command_source__route__waypoints' in changes and ['nan', 1] in data['command_source']['route'][
             'waypoints']:
-        data['command_source']['guidance']['waypoints'][1][0] = math.nan
+        data['command_source']['route']['waypoints'][1][0] = math.nan
     with pytest.raises(ConfigError, match=message):
         load_scenario(str(_write(tmp_path, data)))

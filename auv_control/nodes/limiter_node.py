@@ -1,14 +1,14 @@
-"""`limiter` node: /control/command → saturation-rate limiter → /actuators/command.
+"""`limiter` node: /control/command → command stage (merge, failsafe, saturation-rate limiter)
+→ /actuators/command.
 
 Open loop: every command names all joints and is answered at once. Closed loop: each
 per-plane controller names only its joints; the parts of one stamp are merged (joints no
 controller drives take the scenario's ``fixed`` values) and answered once all are in, so
 lockstep never stalls and the result does not depend on arrival order. A non-finite part is
 rejected, counted and replaced by the held output. Once /mission/status says aborted, the
-failsafe command (``safe``: rudder and planes 0, propeller at a safe speed) replaces every
-command; it is sent at once, stamped with the latest /clock, and again on every /clock tick
-(the rate limits still apply: the actuators ramp to it). Saturation time per joint goes to
-/control/limiter_status.
+failsafe command (``safe``) replaces every command; it is sent at once, stamped with the
+latest /clock, and again on every /clock tick (the rate limits still apply: the actuators ramp
+to it). Saturation time per joint goes to /control/limiter_status.
 """
 
 from __future__ import annotations
@@ -22,41 +22,42 @@ from rclpy.context import Context
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
+from auv_config.gnc import build_command
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
-from auv_sim.headless import make_limiter
-from auv_sim.nodes.runtime import ScenarioNode, main_for
-from auv_sim.nodes.stamp_sync import StampSync
+from auv_ros.runtime import ScenarioNode, main_for
+from auv_ros.stamp_sync import StampSync
 
 STATUS_EVERY = 20
 
 
 class LimiterNode(ScenarioNode):
-    """Fin/thruster saturation-rate limiter."""
+    """The command stage on its topics."""
 
     kind = 'limiter'
 
     def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
         super().__init__(context, overrides)
-        self.limiter = make_limiter(self.scenario)
-        gnc = self.scenario.gnc
-        self._driven = tuple(j for joints in gnc.driven.values() for j in joints) if gnc else ()
-        self._base = [gnc.fixed.get(n, 0.0) for n in self.joint_names] if gnc else []
-        self._safe = gnc.safe if gnc else None
+        self.stage = build_command(self.scenario.gnc, self.scenario.context)
+        self.limiter = self.stage.limiter
+        self._driven = self.stage.driven
         self._sync = StampSync(lambda _t: self._driven)
         self._out = self.publisher(tp.ACTUATOR_COMMAND)
         self._status = self.publisher(tp.LIMITER_STATUS)
         self.subscription(tp.CONTROL_COMMAND, self._on_command)
         self.subscription(tp.MISSION_STATUS, self._on_mission)
         self.subscription(tp.CLOCK, self._on_clock)
-        self.failsafe = False
         self._now_ns = 0
         self._n = 0
 
+    @property
+    def failsafe(self) -> bool:
+        return self.stage.failsafe
+
     def _on_command(self, msg: JointState) -> None:
         t_ns = mp.to_ns(msg.header.stamp)
-        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fins, self.limiter.output)
+        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fields, self.limiter.output)
         if not self._driven:
             self._answer(t_ns, command)
             return
@@ -66,34 +67,28 @@ class LimiterNode(ScenarioNode):
                 i = self.joint_names.index(name)
                 got = self._sync.add(t_ns, name, command[i] if command is not None else math.nan)
         if got is not None:
-            merged = list(self._base)
-            for name, value in got.items():
-                merged[self.joint_names.index(name)] = value
-            self._answer(t_ns, merged if all(map(math.isfinite, merged)) else None)
+            self._answer(t_ns, self.stage.merge(got))
 
-    def _answer(self, t_ns: int, command: list[float] | None) -> None:
-        if self.failsafe and self._safe is not None:
-            command = list(self._safe)
-        out = self.limiter(t_ns / 1e9, command if command is not None else (math.nan,))
-        self._out.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fins, out))
+    def _answer(self, t_ns: int, command: list[float] | tuple[float, ...] | None) -> None:
+        out = self.stage(t_ns / 1e9, command)
+        self._out.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fields, out))
         self._n += 1
         if self._n % STATUS_EVERY == 0:
             self._publish_status()
 
     def _on_mission(self, msg: DiagnosticStatus) -> None:
-        if msg.message == tp.ABORTED and not self.failsafe:
-            self.failsafe = True
+        if msg.message == tp.ABORTED and not self.stage.failsafe:
             self.get_logger().error(f'mission aborted ({mp.status_values(msg).get("reason", "")}): failsafe command')
-            if self._safe is not None:
-                self._answer(self._now_ns, list(self._safe))
+            if self.stage.engage_failsafe():
+                self._answer(self._now_ns, None)
 
     def _on_clock(self, msg: Clock) -> None:
         self._now_ns = mp.to_ns(msg.clock)
-        if self.failsafe and self._safe is not None:
-            self._answer(self._now_ns, list(self._safe))
+        if self.stage.failsafe and self.stage.safe is not None:
+            self._answer(self._now_ns, None)
 
     def _publish_status(self) -> None:
-        values: dict[str, object] = {'rejected': self.limiter.rejected, 'failsafe': self.failsafe}
+        values: dict[str, object] = {'rejected': self.limiter.rejected, 'failsafe': self.stage.failsafe}
         for name, st in zip(self.joint_names, self.limiter.stats, strict=True):
             values[f'{name}.amplitude_fraction'] = f'{st.amplitude_fraction:.4f}'
             values[f'{name}.rate_fraction'] = f'{st.rate_fraction:.4f}'
@@ -103,6 +98,7 @@ class LimiterNode(ScenarioNode):
         self._publish_status()
 
 
+NODE = LimiterNode
 main = main_for(LimiterNode)
 
 if __name__ == '__main__':

@@ -14,7 +14,7 @@ from rosgraph_msgs.msg import Clock
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
-from auv_sim.nodes.runtime import ScenarioNode, main_for
+from auv_ros.runtime import ScenarioNode, main_for
 
 
 class OpenLoopNode(ScenarioNode):
@@ -40,9 +40,10 @@ class OpenLoopNode(ScenarioNode):
             self._state = tp.COMPLETE
             self._status.publish(mm.status('mission', tp.COMPLETE, f'time table done at t = {t:.2f} s'))
             return
-        self._cmd.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fins, self._table.command_at(t)))
+        self._cmd.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fields, self._table.command_at(t)))
 
 
+NODE = OpenLoopNode
 main = main_for(OpenLoopNode)
 
 if __name__ == '__main__':

@@ -19,12 +19,12 @@ from rclpy.context import Context
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 
+from auv_config.world import world_config
 from auv_dynamics.world import World
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
-from auv_sim.headless import world_config
-from auv_sim.nodes.runtime import ScenarioNode, main_for
+from auv_ros.runtime import ScenarioNode, main_for
 
 STATUS_EVERY = 20  # control steps between /sim/plant_status messages
 
@@ -41,14 +41,10 @@ class PlantNode(ScenarioNode):
         sc = self.scenario
         self.world = World(world_config(sc))
         self._command = list(sc.initial.actuators or (0.0,) * len(self.joint_names))
-        self._var = {
-            'att': sc.sensors.attitude.sigma ** 2, 'gyro': sc.sensors.gyro.sigma ** 2,
-            'acc': sc.sensors.accel.sigma ** 2, 'dvl': sc.sensors.dvl.sigma ** 2,
-            'p': sc.sensors.pressure.sigma ** 2,
-        }
+        self._var = {s.kind: s.variances() for s in sc.sensors}
         self._pub = {t.name: self.publisher(t) for t in (
-            tp.CLOCK, tp.TRUTH_ODOM, tp.IMU, tp.DVL, tp.DEPTH, tp.CURRENT, tp.WAVE_ELEVATION,
-            tp.ACTUATOR_STATE, tp.PLANT_STATUS)}
+            tp.CLOCK, tp.TRUTH_ODOM, tp.CURRENT, tp.WAVE_ELEVATION, tp.ACTUATOR_STATE, tp.PLANT_STATUS)}
+        self._sensor_pub = {s.kind: self.publisher(tp.INPUT_TOPICS[s.kind]) for s in sc.sensors}
         self.subscription(tp.ACTUATOR_COMMAND, self._on_command)
         self.subscription(tp.MISSION_STATUS, self._on_mission)
         self.create_subscription(String, tp.GRAPH_READY.name, self._on_ready_msg,
@@ -92,21 +88,15 @@ class PlantNode(ScenarioNode):
     def _publish_step(self) -> None:
         w = self.world
         t_ns = w.time_ns
-        x = w.plant.x
         self._pub[tp.CLOCK.name].publish(mm.clock(t_ns))
-        self._pub[tp.TRUTH_ODOM.name].publish(mm.odometry(t_ns, x))
-        s = w.sample_sensors()
-        if s.imu is not None:
-            self._pub[tp.IMU.name].publish(mm.imu(t_ns, s.imu.attitude, s.imu.rates, s.imu.specific_force,
-                                                  self._var['att'], self._var['gyro'], self._var['acc']))
-        if s.dvl is not None:
-            self._pub[tp.DVL.name].publish(mm.dvl(t_ns, s.dvl.velocity, self._var['dvl']))
-        if s.depth is not None:
-            self._pub[tp.DEPTH.name].publish(mm.depth(t_ns, s.depth.pressure, self._var['p']))
+        self._pub[tp.TRUTH_ODOM.name].publish(mm.odometry(t_ns, w.plant.view()))
+        for name, reading in w.sample_sensors().items():
+            if reading is not None:
+                self._sensor_pub[name].publish(mm.reading(t_ns, reading, self._var[name]))
         self._pub[tp.CURRENT.name].publish(mm.current(t_ns, w.plant.current_ned))
         self._pub[tp.WAVE_ELEVATION.name].publish(Float64(data=w.plant.wave_elevation()))
         self._pub[tp.ACTUATOR_STATE.name].publish(
-            mm.joint_state(t_ns, self.joint_names, self.joint_fins, w.plant.actuators.positions))
+            mm.joint_state(t_ns, self.joint_names, self.joint_fields, w.plant.actuators.positions))
         if w.k % STATUS_EVERY == 0:
             self._publish_status()
         self._deadline = self.steady.now().nanoseconds + self._timeout_ns
@@ -121,7 +111,7 @@ class PlantNode(ScenarioNode):
     def _on_command(self, msg: JointState) -> None:
         if self.state != 'running':
             return
-        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fins, self._command)
+        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fields, self._command)
         if command is None:
             self.rejected += 1
             self.get_logger().warning(f'rejected non-finite /actuators/command ({self.rejected} so far)')
@@ -175,6 +165,7 @@ class PlantNode(ScenarioNode):
         }))
 
 
+NODE = PlantNode
 main = main_for(PlantNode)
 
 if __name__ == '__main__':

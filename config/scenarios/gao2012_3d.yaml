@@ -17,17 +17,19 @@ initial:
 command_source:
   type: gnc
   duration: 1400.0
-  navigation: {source: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, velocity_tau: 1.0,
+  navigation: {type: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, velocity_tau: 1.0,
                stale_timeout: 1.0}
-  guidance:
-    type: gao2012_los_cte
+  route:
     waypoints: [[0, 0], [275, 60], [275, 120], [25, 120], [25, 180], [275, 180], [275, 240], [25, 240]]
     switching: {rule: radius, threshold: 10.0}
+  guidance:
+    type: gao2012_los_cte
     los_enter_deg: 40.0
     los_exit_deg: 30.0
     lookahead: 15.0
     depth_profile: [[0, 10], [300, 10], [300, 20], [700, 20], [800, 10]]
-  heading: {type: gao2012_smc, lam: 0.1, eta1: 0.05, phi1: 0.05, lam2: 0.4, eta2: 0.1, phi2: 0.05}
-  depth: {type: gao2012_smc, design_speed: 1.5, poles: [0, -0.3, -0.4, -0.5], eta: 0.6, phi0: 2.0}
+  controllers:
+    heading: {type: gao2012_heading_smc, lam: 0.1, eta1: 0.05, phi1: 0.05, lam2: 0.4, eta2: 0.1, phi2: 0.05}
+    depth: {type: gao2012_depth_smc, design_speed: 1.5, poles: [0, -0.3, -0.4, -0.5], eta: 0.6, phi0: 2.0}
   fixed: {propeller: 125.0, bow_plane_deg: 0.0}
   safe: {propeller: 125.0, stern_plane_deg: -15.0}   # failsafe: planes to rise, keep way on

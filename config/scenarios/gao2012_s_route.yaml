@@ -16,16 +16,18 @@ initial:
 command_source:
   type: gnc
   duration: 1400.0
-  navigation: {source: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, stale_timeout: 1.0}
-  guidance:
-    type: gao2012_los_cte
+  navigation: {type: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, stale_timeout: 1.0}
+  route:
     waypoints: [[0, 0], [275, 60], [275, 120], [25, 120], [25, 180], [275, 180], [275, 240], [25, 240]]
     switching: {rule: radius, threshold: 10.0}
+  guidance:
+    type: gao2012_los_cte
     los_enter_deg: 40.0
     los_exit_deg: 30.0
     lookahead: 15.0
-  heading: {type: gao2012_smc, lam: 0.1, eta1: 0.05, phi1: 0.05, lam2: 0.4, eta2: 0.1, phi2: 0.05}
-  depth: {type: pd}               # holds the initial depth (no depth_profile)
+  controllers:
+    heading: {type: gao2012_heading_smc, lam: 0.1, eta1: 0.05, phi1: 0.05, lam2: 0.4, eta2: 0.1, phi2: 0.05}
+    depth: {type: depth_pd}               # holds the initial depth (no depth_profile)
   # The paper's n = 5 r/s would give only 0.38 m/s with the Healey & Lienard propeller
   # (u = 0.012 n, n in rad/s); 125 rad/s (≈ 20 r/s) gives the model's design speed, 1.5 m/s.
   fixed: {propeller: 125.0, bow_plane_deg: 0.0}

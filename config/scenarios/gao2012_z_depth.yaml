@@ -20,16 +20,18 @@ command_source:
   duration: 650.0
   # DVL smoothed over 1 s: the SMC's k_w w and h_w w terms would pass its 0.01 m/s noise to the
   # 20 deg/s rate limit (8 % of steps infeasible without, 0.01 % with)
-  navigation: {source: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, velocity_tau: 1.0,
+  navigation: {type: dead_reckoning, initial_sigma: 0.5, drift_fraction: 0.005, velocity_tau: 1.0,
                stale_timeout: 1.0}
-  guidance:
-    type: gao2012_los_cte
+  route:
     waypoints: [[0, 0], [1000, 0]]
     switching: {rule: projection, threshold: 1.0}
+  guidance:
+    type: gao2012_los_cte
     depth_profile: [[0, 80], [250, 80], [250, 40], [500, 40], [500, 80], [750, 80], [750, 40], [1000, 40]]
-  heading: {type: gao2012_smc}
-  # closed-loop poles (1/s), one at zero (eq. (41)); eta: climb/dive rate far from the reference
-  # (m/s); phi0: nominal boundary layer (m of sigma), widened on line by eqs. (45)-(48)
-  depth: {type: gao2012_smc, design_speed: 1.8, poles: [0, -0.3, -0.4, -0.5], eta: 0.8, phi0: 3.0}
+  controllers:
+    heading: {type: gao2012_heading_smc}
+    # closed-loop poles (1/s), one at zero (eq. (41)); eta: climb/dive rate far from the reference
+    # (m/s); phi0: nominal boundary layer (m of sigma), widened on line by eqs. (45)-(48)
+    depth: {type: gao2012_depth_smc, design_speed: 1.8, poles: [0, -0.3, -0.4, -0.5], eta: 0.8, phi0: 3.0}
   fixed: {propeller: 150.0, bow_plane_deg: 0.0}
   safe: {propeller: 150.0, stern_plane_deg: -15.0}   # failsafe: planes to rise, keep way on

@@ -1,0 +1,1 @@
+"""ROS shell of the bag writer: the recorder node."""

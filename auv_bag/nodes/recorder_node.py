@@ -1,0 +1,64 @@
+"""`recorder` node: serialized messages of the configured topics → rosbag2 MCAP bag.
+
+log_time is sim time: the message's own stamp where its CDR payload starts with one
+(Header or Clock), else the latest stamp seen. The bag is finalised on SIGINT/SIGTERM
+and at shutdown (the launcher stops the recorder last).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from rclpy.context import Context
+
+from auv_bag.writer import STAMPED_TYPES, BagWriter, header_stamp_ns
+from auv_msgs_py import topics as tp
+from auv_ros.runtime import ScenarioNode, main_for
+
+
+class RecorderNode(ScenarioNode):
+    """Bag writer."""
+
+    kind = 'recorder'
+
+    def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
+        super().__init__(context, overrides)
+        self.declare_parameter('bag', '')
+        path = self.get_parameter('bag').value or f'runs/{self.scenario.name}'
+        sc = self.scenario
+        topics = [tp.BY_NAME[name] for name in self.record_topics]
+        custom = {'scenario': sc.name, 'sea': sc.sea.name, 'seed': str(sc.seed), 'mode': sc.mode}
+        profile = getattr(sc.gnc.guidance.params, 'depth_profile', None) if sc.gnc is not None else None
+        if profile is not None:   # what the analysis cannot rebuild exactly from the topics
+            custom['depth_profile'] = json.dumps([list(p) for p in zip(profile.distances, profile.depths, strict=True)])
+        self.bag = BagWriter(Path(path), topics, custom_data=custom)
+        self._latest = 0
+        for topic in topics:
+            self.subscription(topic, self._callback(topic), raw=True)
+
+    def _callback(self, topic: tp.Topic):
+        name = topic.name
+        stamped = topic.type in STAMPED_TYPES
+
+        def on_message(data: bytes) -> None:
+            if stamped:
+                t = header_stamp_ns(data)
+                self._latest = max(self._latest, t)
+            else:
+                t = self._latest
+            self.bag.write(name, t, data)
+
+        return on_message
+
+    def close(self) -> None:
+        self.bag.close()
+
+
+NODE = RecorderNode
+main = main_for(RecorderNode)
+
+if __name__ == '__main__':
+    raise SystemExit(main())

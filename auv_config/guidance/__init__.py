@@ -1,0 +1,7 @@
+"""The guidance-law registry: ``guidance.type`` of a closed-loop scenario."""
+
+from auv_config.guidance import gao2012_los_cte
+from auv_config.registry import GuidanceEntry, Registry
+
+GUIDANCE: Registry[GuidanceEntry] = Registry('guidance law')
+GUIDANCE.register(gao2012_los_cte.ENTRY)

@@ -1,0 +1,109 @@
+"""Registries of the pluggable parts of a closed loop: navigators, guidance laws, controllers.
+
+An entry declares, beside its own code (one module per entry under ``auv_config/navigators``,
+``auv_config/guidance`` and ``auv_config/controllers``): its name (the scenario's ``type:``),
+its config schema (``parse``: YAML fields → its parameter dataclass, failing with the same
+one-line errors as every other field), its constructor (``build``: parameters → the core
+object), what it reads, and — for a controller — the planes it can fill and the joints it
+drives. Adding one is a new module plus one ``register`` line in its package's ``__init__``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
+
+from auv_config.errors import ConfigError
+from auv_config.fields import Fields
+from auv_dynamics.models import model_class
+from auv_dynamics.plant import InitialState
+from auv_dynamics.vehicle import VehicleParams
+
+
+@dataclass(frozen=True)
+class BuildContext:
+    """What an entry may use to validate and build itself: the vehicle, its initial state and
+    the control period (s)."""
+
+    vehicle: VehicleParams
+    initial: InitialState
+    control_period: float
+
+
+@dataclass(frozen=True)
+class NavigatorEntry:
+    """A navigator: ``reads`` the sensor names (or ``truth``) it takes each step."""
+
+    name: str
+    parse: Callable[[Fields, BuildContext], Any]
+    build: Callable[[Any, BuildContext], Any]
+    reads: Callable[[Any], tuple[str, ...]]
+
+
+@dataclass(frozen=True)
+class GuidanceEntry:
+    """A guidance law: reads the estimate and the active leg, outputs the guidance state."""
+
+    name: str
+    parse: Callable[[Fields, BuildContext], Any]
+    build: Callable[[Any, BuildContext], Any]
+    reads: tuple[str, ...] = ('estimate', 'leg')
+
+
+@dataclass(frozen=True)
+class ControllerEntry:
+    """A controller ``law(estimate, reference) -> ControlOutput`` for one of ``planes``, driving
+    ``drives(params, context)`` joints; ``diagnostics`` if it publishes a sliding surface."""
+
+    name: str
+    planes: tuple[str, ...]
+    parse: Callable[[Fields, BuildContext], Any]
+    build: Callable[[Any, BuildContext], Any]
+    drives: Callable[[Any, BuildContext], tuple[str, ...]]
+    reads: tuple[str, ...] = ('estimate', 'guidance')
+    diagnostics: bool = False
+
+
+E = TypeVar('E', NavigatorEntry, GuidanceEntry, ControllerEntry)
+
+
+class Registry(Generic[E]):
+    """Entries by name."""
+
+    def __init__(self, what: str) -> None:
+        self.what = what
+        self._entries: dict[str, E] = {}
+
+    def register(self, entry: E) -> E:
+        """Add ``entry`` (a name may be registered once)."""
+        if entry.name in self._entries:
+            msg = f'{self.what} {entry.name!r} is registered twice'
+            raise ValueError(msg)
+        self._entries[entry.name] = entry
+        return entry
+
+    def unregister(self, name: str) -> None:
+        """Remove an entry (for entries registered by a test)."""
+        del self._entries[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._entries)
+
+    def __getitem__(self, name: str) -> E:
+        return self._entries[name]
+
+    def choose(self, f: Fields, key: str = 'type') -> E:
+        """The entry named by ``f[key]``, or one error listing the known ones."""
+        name = f.string(key, choices=self._entries)
+        return self._entries[name]
+
+
+def design_model(ctx: BuildContext, which: str, f: Fields, controller: str) -> Any:
+    """The vehicle model class's design derivatives ``which`` ('yaw', 'diving'), or a ConfigError
+    saying that ``controller`` does not fit the vehicle."""
+    provider = model_class(ctx.vehicle).design.get(which)
+    if provider is None:
+        raise ConfigError(f'{f.where("type")}: {controller} needs a {which} design model, which vehicle '
+                          f'{ctx.vehicle.name!r} (model {ctx.vehicle.model}) does not provide')
+    return provider(ctx.vehicle)

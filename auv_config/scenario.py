@@ -1,0 +1,208 @@
+"""Scenarios from the YAML under config/scenarios/, validated before anything starts.
+
+``load_scenario(name_or_path, sea=..., seed=...)`` returns a frozen ``Scenario`` whose parts
+are the cores' own parameter dataclasses. Degrees exist only here (fields named ``*_deg``);
+everything returned is SI and radians.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from auv_config.errors import ConfigError
+from auv_config.fields import Fields
+from auv_config.files import config_dir, read_yaml
+from auv_config.gnc import GncConfig, parse_gnc
+from auv_config.joints import joint_keys, joint_values
+from auv_config.registry import BuildContext
+from auv_config.seas import SeaState, load_sea, scenario_sea
+from auv_config.sensors import tune_sensors
+from auv_config.vehicles import load_vehicle
+from auv_control.open_loop import OpenLoopTable
+from auv_dynamics.plant import InitialState
+from auv_dynamics.sensors import SensorSpec
+from auv_dynamics.vehicle import VehicleParams
+from auv_msgs_py.node_kinds import KINDS, REQUIRED
+
+SOURCES = ('open_loop', 'gnc')
+MODES = ('lockstep', 'realtime')
+
+
+@dataclass(frozen=True)
+class Timing:
+    """Integration step, lockstep/control period and per-step wall timeout (s)."""
+
+    dt: float
+    control_period: float
+    step_timeout: float
+
+    @property
+    def substeps(self) -> int:
+        """Integration steps per control period."""
+        return round(self.control_period / self.dt)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """Everything a run needs, validated."""
+
+    name: str
+    description: str
+    vehicle: VehicleParams
+    sea: SeaState
+    seed: int
+    time_limit: float
+    timing: Timing
+    initial: InitialState
+    sensors: tuple[SensorSpec, ...]
+    nodes: tuple[str, ...]
+    open_loop: OpenLoopTable | None
+    gnc: GncConfig | None
+    mode: str
+
+    @property
+    def duration(self) -> float:
+        """The command source's duration (s): the table's, or the closed loop's budget."""
+        if self.gnc is not None:
+            return self.gnc.duration
+        assert self.open_loop is not None
+        return self.open_loop.duration
+
+    @property
+    def context(self) -> BuildContext:
+        """What the registry entries build from."""
+        return BuildContext(self.vehicle, self.initial, self.timing.control_period)
+
+
+def list_scenarios() -> list[str]:
+    """Names of the scenarios under config/scenarios/."""
+    return sorted(p.stem for p in (config_dir() / 'scenarios').glob('*.yaml'))
+
+
+def scenario_path(name_or_path: str) -> Path:
+    """Resolve a scenario name under config/scenarios/ or a path to a YAML file."""
+    path = Path(name_or_path)
+    if path.suffix in {'.yaml', '.yml'} or path.exists():
+        if not path.is_file():
+            raise ConfigError(f'scenario: no such file {path}')
+        return path
+    candidate = config_dir() / 'scenarios' / f'{name_or_path}.yaml'
+    if not candidate.is_file():
+        raise ConfigError(
+            f'scenario: unknown scenario {name_or_path!r}; known: {", ".join(list_scenarios())}'
+        )
+    return candidate
+
+
+def _timing(f: Fields) -> Timing:
+    f.only(('dt', 'control_period', 'step_timeout'))
+    dt = f.number('dt', 0.01, low=0.0, high=0.1, strict_low=True)
+    period = f.number('control_period', 0.05, low=0.0, high=1.0, strict_low=True)
+    ratio = period / dt
+    if abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
+        raise f.error('control_period', f'must be a whole multiple of dt ({dt:g} s), got {period:g}')
+    return Timing(dt, period, f.positive('step_timeout', 5.0))
+
+
+def _initial(f: Fields, vehicle: VehicleParams) -> InitialState:
+    f.only(('position', 'attitude_deg', 'velocity', 'actuators'))
+    att = f.vector('attitude_deg', 3, [0.0, 0.0, 0.0])
+    acts = f.sub('actuators', {})
+    keys = joint_keys(vehicle, vehicle.actuator_names)
+    acts.only(keys)
+    values = joint_values(acts, keys)
+    positions = [values.get(name, 0.0) for name in vehicle.actuator_names]
+    pos = f.vector('position', 3, [0.0, 0.0, 0.0])
+    if pos[2] < 0.0:
+        raise f.error('position', f'depth (third, NED down) must be >= 0, got {pos[2]:g}')
+    return InitialState(
+        position=pos,  # type: ignore[arg-type]
+        attitude=tuple(math.radians(a) for a in att),  # type: ignore[arg-type]
+        velocity=f.vector('velocity', 6, [0.0] * 6),  # type: ignore[arg-type]
+        actuators=tuple(positions),
+    )
+
+
+def _open_loop(f: Fields, vehicle: VehicleParams, time_limit: float) -> OpenLoopTable:
+    f.only(('type', 'duration', 'table'))
+    duration = f.positive('duration')
+    if duration > time_limit:
+        raise f.error('duration', f'must be <= time_limit ({time_limit:g} s), got {duration:g}')
+    table = f.raw('table')
+    if not isinstance(table, list) or not table:
+        raise f.error('table', 'must be a non-empty list of {t: s, <joint>[_deg]: value}')
+    keys = joint_keys(vehicle, vehicle.actuator_names)
+    rows: list[tuple[float, dict[str, float]]] = []
+    last_t = -math.inf
+    for i, row in enumerate(table):
+        rf = Fields(row, f'{f.where("table")}[{i}]')
+        rf.only(('t', *keys))
+        t = rf.number('t', low=0.0)
+        if t <= last_t:
+            raise rf.error('t', f'must increase strictly down the table, got {t:g} after {last_t:g}')
+        if i == 0 and t != 0.0:
+            raise rf.error('t', f'first row must start at 0, got {t:g}')
+        last_t = t
+        rows.append((t, joint_values(rf, keys)))
+    return OpenLoopTable.from_rows(vehicle.actuator_names, rows, duration)
+
+
+def _default_nodes(source: str, gnc: GncConfig | None) -> list[str]:
+    """Every kind the command source needs (for gnc: a controller node per configured plane)."""
+    planes = set(gnc.controllers) if gnc is not None else set()
+    return [k.name for k in KINDS.values()
+            if k.source in (None, source) and (k.plane is None or k.plane in planes)]
+
+
+def _nodes(f: Fields, source: str, gnc: GncConfig | None) -> tuple[str, ...]:
+    default = _default_nodes(source, gnc)
+    nodes = f.raw('nodes', default)
+    if (not isinstance(nodes, list) or any(n not in default for n in nodes)
+            or any(r not in nodes for r in REQUIRED)):
+        raise f.error('nodes', f'must be a list of {", ".join(default)} including {", ".join(REQUIRED)} '
+                               f'(command source {source}); got {nodes!r}')
+    return tuple(nodes)
+
+
+def load_scenario(
+    name_or_path: str,
+    *,
+    sea: str | None = None,
+    seed: int | None = None,
+    mode: str = 'lockstep',
+) -> Scenario:
+    """Load and validate a scenario; ``sea`` (a named sea or a .yaml file), ``seed`` and ``mode``
+    override the file's."""
+    path = scenario_path(name_or_path)
+    f = Fields(read_yaml(path, 'scenario'), 'scenario')
+    f.only(('name', 'description', 'vehicle', 'sea', 'seed', 'time_limit', 'timing', 'initial',
+            'sensors', 'nodes', 'command_source'))
+    if mode not in MODES:
+        raise ConfigError(f'mode: must be one of {", ".join(MODES)}; got {mode!r}')
+    vehicle = load_vehicle(f.string('vehicle'))
+    timing = _timing(f.sub('timing', {}))
+    time_limit = f.positive('time_limit')
+    source = f.sub('command_source')
+    kind = source.string('type', choices=SOURCES)
+    if seed is not None and (seed < 0 or seed >= 2**32):
+        raise ConfigError(f'seed: must be an integer in [0, 2^32), got {seed}')
+    initial = _initial(f.sub('initial', {}), vehicle)
+    gnc = parse_gnc(source, vehicle, initial, time_limit, timing.control_period) if kind == 'gnc' else None
+    return Scenario(
+        name=f.string('name'),
+        description=f.string('description', ''),
+        vehicle=vehicle,
+        sea=load_sea(sea) if sea is not None else scenario_sea(f.raw('sea', 'calm'), f.where('sea')),
+        seed=seed if seed is not None else f.integer('seed', 0, high=2**32 - 1),
+        time_limit=time_limit,
+        timing=timing,
+        initial=initial,
+        sensors=tune_sensors(f.sub('sensors', {}), vehicle.sensors, timing.control_period),
+        nodes=_nodes(f, kind, gnc),
+        open_loop=_open_loop(source, vehicle, time_limit) if kind == 'open_loop' else None,
+        gnc=gnc,
+        mode=mode,
+    )
+

@@ -1,0 +1,20 @@
+"""The world of a scenario (vehicle, sea, sensors, seed) as the plant core takes it."""
+
+from __future__ import annotations
+
+from auv_config.scenario import Scenario
+from auv_dynamics.world import WorldConfig
+
+
+def world_config(scenario: Scenario) -> WorldConfig:
+    """The WorldConfig of a scenario."""
+    return WorldConfig(
+        vehicle=scenario.vehicle,
+        dt=scenario.timing.dt,
+        control_period=scenario.timing.control_period,
+        initial=scenario.initial,
+        sensors=scenario.sensors,
+        current=scenario.sea.current,
+        waves=scenario.sea.waves,
+        seed=scenario.seed,
+    )

@@ -1,0 +1,90 @@
+"""The plain data that crosses the wire between the cores, in core frames (NED/FRD, SI, rad).
+
+Sensor readings, the active leg of the route, the guidance state and a controller's sliding
+surface: what the nodes exchange, and what the headless runner passes between the same cores.
+The codec (``auv_msgs_py.messages``) turns these into ROS messages and back; nothing here
+imports a core or ROS.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import StrEnum
+
+from auv_msgs_py.mission import Point, Segment
+
+
+@dataclass(frozen=True)
+class ImuReading:
+    """Attitude (φ, θ, ψ), body rates (p, q, r) and specific force (FRD)."""
+
+    attitude: tuple[float, float, float]
+    rates: tuple[float, float, float]
+    specific_force: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class DvlReading:
+    """Body velocity over ground (u, v, w), FRD."""
+
+    velocity: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class DepthReading:
+    """Absolute pressure, Pa."""
+
+    pressure: float
+
+
+Reading = ImuReading | DvlReading | DepthReading
+
+
+@dataclass(frozen=True)
+class Leg:
+    """The active leg the waypoint switcher hands to the guidance: segment ``index`` (from
+    waypoint index-1 to index), the along-track distance at its start (m), and whether the
+    route is complete (then no guidance follows)."""
+
+    index: int
+    segment: Segment
+    along_start: float
+
+
+class Mode(StrEnum):
+    """Guidance mode of the combined CTE/LOS law (Gao et al. 2012 §3.1)."""
+
+    CTE = 'cte'
+    LOS = 'los'
+
+
+#: guidance modes in the order of their integer codes (analysis columns)
+MODE_NAMES = tuple(m.value for m in Mode)
+
+
+@dataclass(frozen=True)
+class GuidanceOutput:
+    """What the plane controllers and the analysis need of the guidance at one step."""
+
+    waypoint: int            # index of the active target waypoint i (segment i-1 → i)
+    mode: Mode
+    cross_track_error: float  # e, m, + to starboard of the path
+    path_heading: float       # ψ_i, rad NED
+    heading_error: float      # ψ̃ = ψ + β - ψ_i, rad
+    desired_heading: float    # ψ_LOS in LOS mode, ψ_i in CTE mode, rad NED
+    distance_to_go: float     # S_i, m
+    reference: Point          # look-ahead point (LOS) or projection on the path (CTE), NED
+    along_track: float        # s, m along the route from its first waypoint
+    depth: float              # D_d(s), m (down)
+    depth_rate: float         # Ḋ_d, m/s
+
+
+@dataclass(frozen=True)
+class SlidingState:
+    """σ (surface value), φ (boundary-layer thickness, same unit), the equivalent part of
+    the command and whether the layer could keep the command within its limits."""
+
+    sigma: float
+    phi: float
+    equivalent: float
+    feasible: bool

@@ -1,0 +1,51 @@
+"""Mission stage: the waypoint switcher plus the mission's state (running, complete, aborted).
+
+Each step the estimate gives the active leg, or — after the last waypoint — completes the
+mission. The mission is aborted when the navigator reports a fault or when its estimate
+stops for longer than the stale timeout (judged on the sim clock).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from auv_guidance.waypoint_switcher import WaypointSwitcher
+from auv_msgs_py.topics import ABORTED, COMPLETE, RUNNING
+from auv_msgs_py.types import Leg
+
+
+class MissionStage:
+    """Route following as a mission."""
+
+    def __init__(self, switcher: WaypointSwitcher, stale_timeout_ns: int) -> None:
+        self.switcher = switcher
+        self.state = RUNNING
+        self.reason = 'following the route'
+        self._stale_ns = stale_timeout_ns
+        self._last_nav_ns = 0
+
+    def step(self, t_ns: int, estimate: Sequence[float]) -> Leg | None:
+        """The active leg for the estimate of stamp ``t_ns``; None once the mission is over
+        (``state`` says why)."""
+        if self.state != RUNNING:
+            return None
+        self._last_nav_ns = t_ns
+        leg = self.switcher.update((estimate[6], estimate[7]))
+        if leg is None:
+            self.state = COMPLETE
+            self.reason = f'last waypoint reached at t = {t_ns / 1e9:.2f} s'
+        return leg
+
+    def abort(self, reason: str) -> bool:
+        """Abort the mission (once); whether this call aborted it."""
+        if self.state != RUNNING:
+            return False
+        self.state, self.reason = ABORTED, reason
+        return True
+
+    def clock(self, t_ns: int) -> bool:
+        """Abort if the estimate has been silent for longer than the stale timeout at ``t_ns``."""
+        gap = t_ns - self._last_nav_ns
+        if gap > self._stale_ns:
+            return self.abort(f'/nav/odom stale: none for {gap / 1e9:.2f} s at t = {t_ns / 1e9:.2f} s')
+        return False

@@ -1,0 +1,1 @@
+"""The ROS shell: node runtime, start-up barrier (graph), stamp sync and the node registry."""

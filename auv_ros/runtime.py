@@ -1,0 +1,204 @@
+"""What every auv_gnc node shares: scenario parameters, the start-up barrier, the run loop.
+
+A node is built with ``(context, overrides)`` so that the launcher can put all of them in
+one process on one executor (``--in-process``) or each in its own (``ros2 run``). Signals
+are ours (rclpy's handler is off) so that a node can flush its publishers and the recorder
+can finalise its bag before the context goes down.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.clock import Clock, ClockType
+from rclpy.context import Context
+from rclpy.duration import Duration
+from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.publisher import Publisher
+from rclpy.signals import SignalHandlerOptions
+from rclpy.subscription import Subscription
+from std_msgs.msg import String
+
+from auv_config.errors import ConfigError
+from auv_config.gnc import GncConfig
+from auv_config.scenario import Scenario, load_scenario
+from auv_msgs_py import topics as tp
+from auv_msgs_py.qos import to_rclpy
+from auv_msgs_py.topics import Topic
+from auv_ros import graph
+
+STEADY = ClockType.STEADY_TIME
+
+
+def ros_type(topic: Topic) -> type:
+    """The rclpy message class of a contract topic."""
+    pkg, _, name = topic.type.split('/')
+    module = __import__(f'{pkg}.msg', fromlist=[name])
+    return getattr(module, name)
+
+
+def graph_spec(scenario: Scenario) -> graph.GraphSpec:
+    """What the scenario's graph looks like (the recorder's topics not yet chosen)."""
+    gnc = scenario.gnc
+    return graph.GraphSpec(gnc.nav_inputs if gnc is not None else (), tuple(s.kind for s in scenario.sensors))
+
+
+class ScenarioNode(Node):
+    """A node of a scenario graph: loads the scenario and takes part in the barrier."""
+
+    kind = ''
+
+    def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
+        params = [Parameter(k, value=v) for k, v in (overrides or {}).items()]
+        super().__init__(self.kind, context=context, parameter_overrides=params)
+        self.declare_parameter('scenario', 'turning_circle')
+        self.declare_parameter('sea', '')
+        self.declare_parameter('seed', -1)
+        self.declare_parameter('mode', 'lockstep')
+        self.declare_parameter('record_topics', [t.name for t in tp.CONTRACT])
+        sea = self.get_parameter('sea').value or None
+        seed = self.get_parameter('seed').value
+        self.scenario: Scenario = load_scenario(
+            self.get_parameter('scenario').value,
+            sea=sea,
+            seed=None if seed < 0 else seed,
+            mode=self.get_parameter('mode').value,
+        )
+        sc = self.scenario
+        self.joint_names = sc.vehicle.actuator_names
+        self.joint_fields = sc.vehicle.joint_fields
+        spec = graph_spec(sc)
+        self.record_topics = graph.recordable(sc.nodes, self.get_parameter('record_topics').value, spec)
+        self._want_subs, self._want_pubs = graph.expected_peers(
+            sc.nodes, self.kind, graph.GraphSpec(spec.nav_inputs, spec.sensors, self.record_topics))
+        self._contract_pubs: dict[str, Publisher] = {}
+        self._contract_subs: dict[str, Subscription] = {}
+        self.ready = False
+        self.done = False
+        self.steady = Clock(clock_type=STEADY)
+        self._ready_pub = self.create_publisher(String, tp.GRAPH_READY.name, to_rclpy(tp.GRAPH_READY.qos))
+        self.plant_started = False
+        if self.kind != 'plant':
+            self.create_subscription(DiagnosticStatus, tp.PLANT_STATUS.name, self._on_plant_status,
+                                     to_rclpy(tp.PLANT_STATUS.qos))
+        self._ready_timer = self.create_timer(0.02, self._check_ready, clock=self.steady)
+
+    def require_gnc(self) -> GncConfig:
+        """The scenario's closed-loop configuration; a ConfigError if it has none."""
+        if self.scenario.gnc is None:
+            msg = f'scenario.command_source: node {self.kind!r} needs type gnc'
+            raise ConfigError(msg)
+        return self.scenario.gnc
+
+    def publisher(self, topic: Topic) -> Publisher:
+        """Create the publisher of a contract topic with its contract QoS."""
+        pub = self.create_publisher(ros_type(topic), topic.name, to_rclpy(topic.qos))
+        self._contract_pubs[topic.name] = pub
+        return pub
+
+    def subscription(self, topic: Topic, callback: Callable[[Any], None], raw: bool = False) -> Subscription:
+        """Create the subscription of a contract topic with its contract QoS."""
+        sub = self.create_subscription(ros_type(topic), topic.name, callback, to_rclpy(topic.qos), raw=raw)
+        self._contract_subs[topic.name] = sub
+        return sub
+
+    def matched(self) -> bool:
+        """Whether every endpoint sees at least the peers the graph predicts."""
+        return all(
+            self._contract_pubs[t].get_subscription_count() >= n for t, n in self._want_subs.items()
+        ) and all(
+            self._contract_subs[t].get_publisher_count() >= n for t, n in self._want_pubs.items()
+        )
+
+    def _check_ready(self) -> None:
+        if not self.ready:
+            if not self.matched():
+                return
+            self.ready = True
+            self.on_ready()
+        if self.plant_started or self.kind == 'plant':
+            self._ready_timer.cancel()
+            return
+        # Announced again every tick until the plant runs: a single transient-local sample
+        # is not reliably delivered as an event to an EventsExecutor that matched it late.
+        self._ready_pub.publish(String(data=self.get_name()))
+
+    def _on_plant_status(self, msg: DiagnosticStatus) -> None:
+        if msg.message != 'waiting':
+            self.plant_started = True
+
+    def on_ready(self) -> None:
+        """Called once when the node's endpoints are matched."""
+
+    def close(self) -> None:
+        """Release what the node holds (files); called once after spinning stops."""
+
+    def finish(self, timeout_s: float = 2.0) -> None:
+        """Before exit: wait until reliable subscribers have acknowledged what we sent."""
+        for pub in self._contract_pubs.values():
+            try:
+                pub.wait_for_all_acked(Duration(seconds=timeout_s))
+            except Exception:
+                break
+
+
+class Stopper:
+    """SIGINT/SIGTERM set a flag the run loop polls."""
+
+    def __init__(self) -> None:
+        self.stop = False
+
+    def install(self) -> None:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, self._handle)
+
+    def _handle(self, signum: int, frame: object) -> None:
+        self.stop = True
+
+
+def spin_nodes(executor: EventsExecutor, nodes: Sequence[ScenarioNode], until: Callable[[], bool]) -> None:
+    """Spin until ``until()`` holds or the context shuts down."""
+    try:
+        while not until():
+            executor.spin_once(timeout_sec=0.1)
+    except ExternalShutdownException:
+        pass
+
+
+def main_for(factory: type[ScenarioNode]) -> Callable[[Sequence[str] | None], int]:
+    """A console-script ``main`` running one node of ``factory`` in its own process."""
+
+    def main(args: Sequence[str] | None = None) -> int:
+        argv = list(sys.argv if args is None else args)
+        context = Context()
+        rclpy.init(args=argv, context=context, signal_handler_options=SignalHandlerOptions.NO)
+        stopper = Stopper()
+        stopper.install()
+        try:
+            node = factory(context)
+        except ConfigError as exc:
+            print(f'{factory.kind}: {exc}', file=sys.stderr)
+            rclpy.shutdown(context=context)
+            return 2
+        executor = EventsExecutor(context=context)
+        executor.add_node(node)
+        try:
+            spin_nodes(executor, [node], lambda: stopper.stop or node.done)
+            node.finish()
+        finally:
+            node.close()
+            executor.shutdown()
+            node.destroy_node()
+            if context.ok():
+                rclpy.shutdown(context=context)
+        return 0
+
+    return main
