@@ -203,7 +203,8 @@ def _actuators(record: BagRecord, m: dict[str, Any], notes: list[str]) -> None:
         for name in a.names:
             v = a.values(name)
             rate = np.abs(np.diff(v)) / np.where(dt > 0, dt, np.inf)
-            joints[name] = {'min': float(v.min()), 'max': float(v.max()),
+            joints[name] = {'quantity': a.quantity(name).value, 'unit': a.quantity(name).unit,
+                            'min': float(v.min()), 'max': float(v.max()),
                             'effort': float(np.abs(np.diff(v)).sum()),   # ∫|δ̇| dt
                             'rate_max': float(rate.max()) if len(rate) else 0.0}
     limiter = record.status.get(tp.LIMITER_STATUS.name)
@@ -216,6 +217,8 @@ def _actuators(record: BagRecord, m: dict[str, Any], notes: list[str]) -> None:
                 joints.setdefault(joint, {})[what] = float(value)
     if joints:
         m['actuators'] = joints
+    if record.planes:
+        m['planes'] = {plane: list(names) for plane, names in record.planes.items()}
 
 
 def _route_dict(run: RunMetrics) -> dict[str, Any]:

@@ -22,6 +22,7 @@ from matplotlib.figure import Figure
 from auv_analysis.analysis import Analysis
 from auv_analysis.route_metrics import cross_track_series
 from auv_bag.reader import BagRecord
+from auv_msgs_py.joints import Quantity
 from auv_msgs_py.types import MODE_NAMES
 
 Run = tuple[str, BagRecord, Analysis]  # label, record, analysis
@@ -80,25 +81,35 @@ def _cross_track(fig: Figure, runs: Sequence[Run]) -> str | None:
     return None
 
 
-def _joint_and_angle(joint: str, angle: int, angle_name: str, title: str) -> Plot:
+def _plane_and_angle(plane: str, angle: int, angle_name: str, title: str) -> Plot:
+    """The joints a plane's controller drives (each in its unit, angles in degrees) above the
+    attitude angle that plane steers."""
     def plot(fig: Figure, runs: Sequence[Run]) -> str | None:
         top, bottom = fig.subplots(2, 1, sharex=True)
-        drawn = False
+        drawn, units = False, set()
         for label, rec, _ in runs:
             a, tr = rec.actuators, rec.truth
-            if a is None or tr is None or joint not in a.names:
+            joints = [j for j in rec.planes.get(plane, ()) if a is not None and j in a.names]
+            if a is None or tr is None or not joints:
                 continue
-            top.plot(a.t, _deg(a.values(joint)), lw=1.0, label=label)
+            for joint in joints:
+                quantity = a.quantity(joint)
+                angle_valued = quantity is Quantity.ANGLE
+                units.add('deg' if angle_valued else quantity.unit)
+                values = a.values(joint)
+                top.plot(a.t, _deg(values) if angle_valued else values, lw=1.0,
+                         label=f'{label} {joint.replace("_", " ")}' if len(runs) > 1 else joint.replace('_', ' '))
             bottom.plot(tr.t, _deg(tr.values[:, angle]), lw=1.0, label=label)
             drawn = True
         if not drawn:
-            return f'needs /actuators/state with {joint} and /truth/odom'
-        top.set(ylabel=f'{joint.replace("_", " ")} (deg)', title=title)
+            return f'needs /actuators/state, /truth/odom and the recorder\'s plane metadata ({plane} joints)'
+        top.set(ylabel=f'{plane} actuators ({", ".join(sorted(units))})', title=title)
         bottom.set(xlabel='time (s)', ylabel=f'{angle_name} (deg)')
+        top.legend(fontsize=8)
+        if len(runs) > 1:
+            bottom.legend(fontsize=8)
         for ax in (top, bottom):
             ax.grid(alpha=0.3)
-            if len(runs) > 1:
-                ax.legend(fontsize=8)
         return None
     return plot
 
@@ -165,9 +176,9 @@ def _navigation(fig: Figure, runs: Sequence[Run]) -> str | None:
 FIGURES: dict[str, tuple[Plot, str]] = {
     'trajectory': (_trajectory, 'Gao Figs 4, 7, 10'),
     'cross_track_error': (_cross_track, 'Gao Figs 5, 8, 11'),
-    'rudder_yaw': (_joint_and_angle('rudder', 11, 'yaw ψ', 'Rudder and yaw'), 'Gao Figs 6, 9, 12'),
+    'heading_actuators': (_plane_and_angle('heading', 11, 'yaw ψ', 'Heading actuators and yaw'), 'Gao Figs 6, 9, 12'),
     'depth': (_depth, 'Gao Figs 13, 16'),
-    'hydroplane_pitch': (_joint_and_angle('stern_plane', 10, 'pitch θ', 'Hydroplane and pitch'), 'Gao Figs 14, 17'),
+    'depth_actuators': (_plane_and_angle('depth', 10, 'pitch θ', 'Depth actuators and pitch'), 'Gao Figs 14, 17'),
     'sliding_surface': (_sliding, 'Gao Figs 15, 18'),
     'navigation_error': (_navigation, 'dead reckoning against truth'),
 }

@@ -13,6 +13,7 @@ from auv_analysis.analysis import Analysis, analyze
 from auv_analysis.errors import AnalysisError
 from auv_analysis.figures import FIGURES, Run, write_figures
 from auv_bag.reader import read_bag
+from auv_msgs_py.joints import Quantity
 
 FORMATS = ('png', 'svg')
 
@@ -85,17 +86,19 @@ def _report_md(bag: Path, an: Analysis, figures: dict[str, Path], skipped: dict[
     if 'heading_error_rms_deg' in m:
         lines += [f'Heading error ψ + β − ψ_i RMS {m["heading_error_rms_deg"]:.2f}°.', '']
     if 'actuators' in m:
-        lines += ['| joint | min | max | ∫\\|δ̇\\| dt | max rate | amplitude-saturated | rate-saturated |',
-                  '|---|---|---|---|---|---|---|']
+        lines += ['| joint | unit | min | max | ∫\\|δ̇\\| dt | max rate | amplitude-saturated | rate-saturated |',
+                  '|---|---|---|---|---|---|---|---|']
         for joint, a in m['actuators'].items():
-            scale = 1.0 if joint == 'propeller' else 180.0 / math.pi
-            lines.append(f'| {joint} | {_cell(a.get("min", math.nan) * scale, ".2f")} '
+            angle = a.get('quantity') == Quantity.ANGLE.value
+            scale = 180.0 / math.pi if angle else 1.0
+            unit = 'deg' if angle else a.get('unit', '')
+            lines.append(f'| {joint} | {unit} | {_cell(a.get("min", math.nan) * scale, ".2f")} '
                          f'| {_cell(a.get("max", math.nan) * scale, ".2f")} '
                          f'| {_cell(a.get("effort", math.nan) * scale, ".1f")} '
                          f'| {_cell(a.get("rate_max", math.nan) * scale, ".2f")} '
                          f'| {_cell(a.get("amplitude_fraction", math.nan), ".1%")} '
                          f'| {_cell(a.get("rate_fraction", math.nan), ".1%")} |')
-        lines += ['', 'Fins in degrees (and deg/s), the propeller in rad/s.', '']
+        lines += ['', 'Angles in degrees (rates in deg/s); every other joint in its own unit (rates per second).', '']
     lines += ['## Figures', '']
     for name, path in figures.items():
         lines += [f'### {name.replace("_", " ")} ({FIGURES[name][1]})', '', f'![{name}]({path.name})', '']
@@ -121,6 +124,13 @@ def _levels(m: dict[str, Any]) -> list[dict[str, Any]]:
     return m.get('depth', {}).get('levels', [])
 
 
+def _plane_saturation(m: dict[str, Any], plane: str) -> float:
+    """The largest rate-saturated fraction among the joints a plane's controller drives."""
+    actuators = m.get('actuators', {})
+    rows = [actuators.get(j, {}) for j in m.get('planes', {}).get(plane, ())]
+    return _aggregate([{'r': r.get('rate_fraction')} for r in rows], 'r', 'max')
+
+
 #: compare-table columns: header → its value from one run's metrics dict
 COLUMNS: dict[str, Callable[[dict[str, Any]], object]] = {
     'mission': lambda m: m.get('mission', {}).get('state'),
@@ -132,8 +142,8 @@ COLUMNS: dict[str, Callable[[dict[str, Any]], object]] = {
     'depth RMS (m)': lambda m: _aggregate(_levels(m), 'error_rms_m', 'rms'),
     'depth max (m)': lambda m: _aggregate(_levels(m), 'error_max_m', 'max'),
     'DR drift (%)': lambda m: m.get('navigation', {}).get('drift_percent', math.nan),
-    'rudder rate-sat': lambda m: m.get('actuators', {}).get('rudder', {}).get('rate_fraction', math.nan),
-    'stern rate-sat': lambda m: m.get('actuators', {}).get('stern_plane', {}).get('rate_fraction', math.nan),
+    'heading rate-sat': lambda m: _plane_saturation(m, 'heading'),
+    'depth rate-sat': lambda m: _plane_saturation(m, 'depth'),
     'timeouts': lambda m: m.get('lockstep', {}).get('timeouts'),
 }
 

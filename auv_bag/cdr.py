@@ -64,8 +64,9 @@ def odometry(raw: bytes | memoryview) -> tuple[int, tuple[float, ...], tuple[flo
     return t, pose, _TWIST.unpack_from(b, off)
 
 
-def joint_state(raw: bytes | memoryview) -> tuple[int, tuple[str, ...], tuple[float, ...], tuple[float, ...]]:
-    """(stamp ns, names, positions, velocities) of a sensor_msgs/JointState."""
+def joint_state(raw: bytes | memoryview
+                ) -> tuple[int, tuple[str, ...], tuple[float, ...], tuple[float, ...], tuple[float, ...]]:
+    """(stamp ns, names, positions, velocities, efforts) of a sensor_msgs/JointState."""
     b = _check(raw)
     t, off = _header(b)
     off += -off % 4
@@ -77,7 +78,8 @@ def joint_state(raw: bytes | memoryview) -> tuple[int, tuple[str, ...], tuple[fl
         names.append(name)
     position, off = _doubles(b, off)
     velocity, off = _doubles(b, off)
-    return t, tuple(names), position, velocity
+    effort, off = _doubles(b, off)
+    return t, tuple(names), position, velocity, effort
 
 
 def diagnostic_values(raw: bytes | memoryview) -> tuple[int, dict[str, str]]:

@@ -9,6 +9,7 @@ bag at all, or unreadable from the start, raises ``BagReadError``.
 
 from __future__ import annotations
 
+import json
 import math
 import struct
 from collections.abc import Collection, Iterator
@@ -29,6 +30,7 @@ from auv_bag.errors import BagReadError
 from auv_msgs_py import frames
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_msgs_py.joints import FIELDS, Quantity
 from auv_msgs_py.types import MODE_NAMES
 
 TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
@@ -51,20 +53,24 @@ class Series:
 
 @dataclass(frozen=True)
 class JointSeries:
-    """JointState rows: positions and velocities per joint (the contract puts a fin's angle
-    in ``position`` and a thruster's rad/s in ``velocity``)."""
+    """JointState rows per joint, and what each joint's value is: its quantity
+    (``auv_msgs_py.joints``), from the recorder's ``joints`` metadata, or — for a bag from another
+    system — guessed from the one field that carries it (``position``: an angle, ``velocity``: a
+    shaft speed, ``effort``: a force)."""
 
     names: tuple[str, ...]
     t: np.ndarray
-    position: np.ndarray  # (n, joints)
-    velocity: np.ndarray
+    fields: dict[str, np.ndarray]      # position / velocity / effort → (n, joints)
+    quantities: tuple[Quantity, ...]
 
     def values(self, name: str) -> np.ndarray:
-        """The joint's meaningful column: its velocity if only that is ever non-zero (a
-        thruster), else its position."""
+        """The joint's values over time, in its quantity's unit."""
         j = self.names.index(name)
-        pos, vel = self.position[:, j], self.velocity[:, j]
-        return vel if np.any(vel) and not np.any(pos) else pos
+        return self.fields[self.quantities[j].field][:, j]
+
+    def quantity(self, name: str) -> Quantity:
+        """What the joint's value measures."""
+        return self.quantities[self.names.index(name)]
 
 
 @dataclass(frozen=True)
@@ -74,7 +80,8 @@ class BagRecord:
     path: Path
     counts: dict[str, int]            # topic → messages
     warnings: tuple[str, ...]
-    metadata: dict[str, str]          # rosbag2 custom_data (scenario, sea, seed, mode) if any
+    metadata: dict[str, str]          # rosbag2 custom_data (scenario, sea, seed, mode, ...) if any
+    planes: dict[str, tuple[str, ...]]  # controller plane → the joints it drives (recorder metadata)
     truth: Series | None              # 12-state NED/FRD
     nav: Series | None
     guidance: Series | None           # GUIDANCE_COLUMNS (mode as its code in MODE_NAMES)
@@ -179,13 +186,14 @@ def _diagnostic_values(raw: bytes, msgtype: str) -> tuple[float, dict[str, str]]
         return _stamp(msg), (mp.status_values(msg.status[0]) if msg.status else {})
 
 
-def _joint_state(raw: bytes, msgtype: str) -> tuple[float, tuple[str, ...], tuple[float, ...], tuple[float, ...]]:
+def _joint_state(raw: bytes, msgtype: str) -> tuple[float, tuple[str, ...], tuple[tuple[float, ...], ...]]:
+    """(t s, names, (positions, velocities, efforts))."""
     try:
-        t, names, position, velocity = cdr.joint_state(raw)
-        return t / 1e9, names, position, velocity
+        t, names, *arrays = cdr.joint_state(raw)
+        return t / 1e9, names, tuple(arrays)
     except (ValueError, struct.error):
         msg = TYPESTORE.deserialize_cdr(raw, msgtype)
-        return _stamp(msg), tuple(msg.name), tuple(msg.position), tuple(msg.velocity)
+        return _stamp(msg), tuple(msg.name), tuple(tuple(getattr(msg, f)) for f in FIELDS)
 
 
 def _series(rows: dict[float, Any]) -> Series | None:
@@ -195,12 +203,24 @@ def _series(rows: dict[float, Any]) -> Series | None:
     return Series(t, np.array([rows[k] for k in t], dtype=float))
 
 
-def _joints(rows: dict[float, tuple[float, ...]], names: tuple[str, ...] | None) -> JointSeries | None:
+#: the quantity a joint's field suggests when a bag does not say
+_GUESS = {'position': Quantity.ANGLE, 'velocity': Quantity.SHAFT_SPEED, 'effort': Quantity.FORCE}
+
+
+def _joints(rows: dict[float, tuple[float, ...]], names: tuple[str, ...] | None,
+            metadata: dict[str, str]) -> JointSeries | None:
     series = _series(rows)
     if series is None or names is None:
         return None
     k = len(names)
-    return JointSeries(names, series.t, series.values[:, :k], series.values[:, k:])
+    fields = {f: series.values[:, i * k:(i + 1) * k] for i, f in enumerate(FIELDS)}
+    try:
+        declared = {n: Quantity(q) for n, q in json.loads(metadata.get('joints', '{}')).items()}
+    except (ValueError, TypeError, AttributeError):
+        declared = {}
+    quantities = tuple(declared.get(n) or _GUESS[next((f for f in FIELDS if np.any(fields[f][:, j])), 'position')]
+                       for j, n in enumerate(names))
+    return JointSeries(names, series.t, fields, quantities)
 
 
 def read_bag(path: Path, topics: Collection[tp.Topic] = DECODED) -> BagRecord:
@@ -238,10 +258,10 @@ def read_bag(path: Path, topics: Collection[tp.Topic] = DECODED) -> BagRecord:
                 if sl is not None:
                     sliding[t] = (sl.sigma, sl.phi, sl.equivalent, float(sl.feasible))
             elif topic == tp.ACTUATOR_STATE.name:
-                t, key, position, velocity = _joint_state(raw, msgtype)
+                t, key, arrays = _joint_state(raw, msgtype)
                 names = names or key
-                if key == names and len(position) == len(key) == len(velocity):
-                    joints[t] = (*position, *velocity)
+                if key == names and all(len(a) == len(key) for a in arrays):
+                    joints[t] = tuple(v for a in arrays for v in a)
             elif topic == tp.MISSION_PATH.name:
                 msg = TYPESTORE.deserialize_cdr(raw, msgtype)
                 route = tuple(frames.enu_to_ned((p.pose.position.x, p.pose.position.y, 0.0))[:2] for p in msg.poses)
@@ -252,19 +272,29 @@ def read_bag(path: Path, topics: Collection[tp.Topic] = DECODED) -> BagRecord:
             rejected += 1
     if rejected:
         warnings.append(f'{rejected} messages could not be decoded and were skipped')
+    metadata = _metadata(path)
     return BagRecord(
         path=path,
         counts=counts,
         warnings=tuple(warnings),
-        metadata=_metadata(path),
+        metadata=metadata,
+        planes=_planes(metadata),
         truth=_series(odom[tp.TRUTH_ODOM.name]),
         nav=_series(odom[tp.NAV_ODOM.name]),
         guidance=_series(guidance),
         route=route,
-        actuators=_joints(joints, names),
+        actuators=_joints(joints, names, metadata),
         depth_control=_series(sliding),
         status=status,
     )
+
+
+def _planes(metadata: dict[str, str]) -> dict[str, tuple[str, ...]]:
+    try:
+        raw = json.loads(metadata.get('planes', '{}'))
+        return {str(plane): tuple(str(j) for j in joints) for plane, joints in raw.items()}
+    except (ValueError, TypeError, AttributeError):
+        return {}
 
 
 def _guidance_row(kv: dict[str, str]) -> tuple[float, ...] | None:

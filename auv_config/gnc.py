@@ -37,6 +37,7 @@ from auv_dynamics.plant import InitialState
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.world import sensor_every
 from auv_guidance.waypoint_switcher import RouteParams, SwitchParams, SwitchRule, WaypointSwitcher
+from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Route
 from auv_pipeline.closed_loop import ClosedLoop, Controller
 from auv_pipeline.command import CommandStage
@@ -73,6 +74,11 @@ class GncConfig:
     def driven_joints(self) -> tuple[str, ...]:
         """Every joint some controller drives."""
         return tuple(j for joints in self.driven.values() for j in joints)
+
+    @property
+    def depth_profile(self) -> DepthProfile | None:
+        """The vertical reference the guidance follows along the route, if it has one."""
+        return GUIDANCE[self.guidance.type].depth_profile(self.guidance.params)
 
     @property
     def nav_inputs(self) -> tuple[str, ...]:

@@ -19,6 +19,7 @@ from auv_config.fields import Fields
 from auv_dynamics.models import model_class
 from auv_dynamics.plant import InitialState
 from auv_dynamics.vehicle import VehicleParams
+from auv_msgs_py.depth_profile import DepthProfile
 
 
 @dataclass(frozen=True)
@@ -43,11 +44,14 @@ class NavigatorEntry:
 
 @dataclass(frozen=True)
 class GuidanceEntry:
-    """A guidance law: reads the estimate and the active leg, outputs the guidance state."""
+    """A guidance law: reads the estimate and the active leg, outputs the guidance state;
+    ``depth_profile`` gives the vertical reference it follows along the route, if any (the
+    recorder stores it, the analysis measures against it)."""
 
     name: str
     parse: Callable[[Fields, BuildContext], Any]
     build: Callable[[Any, BuildContext], Any]
+    depth_profile: Callable[[Any], DepthProfile | None]
     reads: tuple[str, ...] = ('estimate', 'leg')
 
 
@@ -63,6 +67,22 @@ class ControllerEntry:
     drives: Callable[[Any, BuildContext], tuple[str, ...]]
     reads: tuple[str, ...] = ('estimate', 'guidance')
     diagnostics: bool = False
+
+
+@dataclass(frozen=True)
+class OneJoint:
+    """The parameters of a law that drives one joint, and that joint."""
+
+    params: Any
+    joint: str
+
+
+def one_joint_controller(name: str, plane: str, parse: Callable[[Fields, BuildContext], OneJoint],
+                         law: Callable[[Any, str], Any], diagnostics: bool = False) -> ControllerEntry:
+    """The entry of a controller ``law(params, joint)`` of one plane that drives one joint."""
+    return ControllerEntry(name=name, planes=(plane,), parse=parse,
+                           build=lambda p, _ctx: law(p.params, p.joint), drives=lambda p, _ctx: (p.joint,),
+                           diagnostics=diagnostics)
 
 
 E = TypeVar('E', NavigatorEntry, GuidanceEntry, ControllerEntry)

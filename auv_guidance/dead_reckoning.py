@@ -25,10 +25,11 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from auv_dynamics.kinematics import rotation_matrix
 from auv_dynamics.sensors import ATMOSPHERE_PA
-from auv_msgs_py.types import DepthReading, DvlReading, ImuReading, Reading
+from auv_msgs_py.types import DepthReading, DvlReading, ImuReading
 
 
 @dataclass(frozen=True)
@@ -60,12 +61,11 @@ class DeadReckoning:
         self._v_ned: tuple[float, float, float] | None = None
         self.distance = 0.0
 
-    def update(self, readings: Mapping[str, Reading | None]) -> list[float]:
+    def update(self, readings: Mapping[str, Any]) -> list[float]:
         """Fold in the readings of one control step (absent or None: not due) and return x̂_k."""
-        imu, dvl, depth = (readings.get(name) for name in self.reads)
-        assert imu is None or isinstance(imu, ImuReading)
-        assert dvl is None or isinstance(dvl, DvlReading)
-        assert depth is None or isinstance(depth, DepthReading)
+        imu: ImuReading | None = readings.get('imu')
+        dvl: DvlReading | None = readings.get('dvl')
+        depth: DepthReading | None = readings.get('depth')
         if imu is not None:
             self._attitude, self._rates = imu.attitude, imu.rates
         if dvl is not None:

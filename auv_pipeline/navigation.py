@@ -47,7 +47,7 @@ class NavigationStage:
 
     def seen(self, name: str, t_ns: int) -> None:
         """Sensor ``name`` reported at ``t_ns``."""
-        if name in self._every and name in self.sensors:
+        if name in self.sensors:
             self._watch.seen(name, t_ns)
 
     def check(self, t_ns: int) -> str | None:

@@ -1,1 +1,1 @@
-"""Tooling of auv_gnc: scenarios, launcher, recorder, headless runner and analysis."""
+"""The run tools of auv_gnc: the headless runner, the launcher and the `auv-sim` CLI."""

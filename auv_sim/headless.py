@@ -133,4 +133,4 @@ def headless_metrics(res: HeadlessResult, scenario: Scenario) -> RunMetrics:
     """Route and depth metrics of a closed-loop headless run (the same as of its bag)."""
     assert scenario.gnc is not None
     gnc = scenario.gnc
-    return trace_metrics(headless_trace(res), gnc.route.route, getattr(gnc.guidance.params, 'depth_profile', None))
+    return trace_metrics(headless_trace(res), gnc.route.route, gnc.depth_profile)

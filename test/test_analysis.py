@@ -168,7 +168,8 @@ def test_fast_cdr_readers_agree_with_rosbags() -> None:
     assert pose == (p.x, p.y, p.z, o.x, o.y, o.z, o.w) and twist == (lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
     raw = serialize_message(mm.joint_state(5, ('rudder', 'stern_plane', 'propeller'),
                                            ('position', 'position', 'velocity'), (0.1, -0.2, 125.0)))
-    assert cdr.joint_state(raw) == (5, ('rudder', 'stern_plane', 'propeller'), (0.1, -0.2, 0.0), (0.0, 0.0, 125.0))
+    assert cdr.joint_state(raw) == (5, ('rudder', 'stern_plane', 'propeller'), (0.1, -0.2, 0.0), (0.0, 0.0, 125.0),
+                                   (0.0, 0.0, 0.0))
     g = GuidanceOutput(3, Mode.LOS, 1.25, 0.5, -0.7, 0.1, 42.0, (1.0, 2.0), 300.5, 20.0, -0.01)
     raw = serialize_message(mm.guidance_state(7, g))
     ref = TYPESTORE.deserialize_cdr(raw, 'diagnostic_msgs/msg/DiagnosticArray')
@@ -183,3 +184,24 @@ def test_a_bag_without_the_vertical_guidance_keys_still_gets_its_route_metrics(t
     an = analyze(read_bag(_write_run(tmp_path / 'b', vertical=False)))
     assert an.run.route.legs[0].rms == pytest.approx(2.0) and an.run.depth is None
     assert 'depth' not in an.metrics and any('no depth metrics' in n for n in an.notes)
+
+
+def test_joint_quantities_come_from_the_recorder_metadata_or_the_field_that_carries_them(tmp_path: Path) -> None:
+    """A joint's unit follows its quantity, never its name: declared in the bag's metadata, or
+    guessed from the JointState field (position → angle, velocity → shaft speed, effort → force)."""
+    for declared in (True, False):
+        custom = {'joints': json.dumps({'a': 'angle', 'b': 'shaft_speed', 'c': 'force', 'd': 'position'}),
+                  'planes': json.dumps({'heading': ['a', 'c']})} if declared else {}
+        path = tmp_path / f'bag{declared}'
+        bag = BagWriter(path, (tp.ACTUATOR_STATE,), custom_data=custom)
+        for k in range(10):
+            msg = mm.joint_state(k * DT_NS, ('a', 'b', 'c', 'd'), ('position', 'velocity', 'effort', 'position'),
+                                 (0.1 * k, 100.0, 5.0 * k, 0.02 * k))
+            bag.write(tp.ACTUATOR_STATE.name, k * DT_NS, serialize_message(msg))
+        bag.close()
+        record = read_bag(path)
+        joints = analyze(record).metrics['actuators']
+        assert {j: joints[j]['quantity'] for j in 'abcd'} == {
+            'a': 'angle', 'b': 'shaft_speed', 'c': 'force', 'd': 'position' if declared else 'angle'}
+        assert joints['c']['max'] == pytest.approx(45.0) and joints['b']['min'] == 100.0
+        assert record.planes == ({'heading': ('a', 'c')} if declared else {})

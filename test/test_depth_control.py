@@ -96,7 +96,8 @@ def test_boundary_layer_satisfies_45_to_47_over_a_recorded_z_run() -> None:
     res = run_headless(sc, duration=300.0)
     g = res.guidance
     sigma, phi, equivalent, feasible = g.sliding.T
-    p, joint = sc.gnc.controllers['depth'].params
+    tuned = sc.gnc.controllers['depth'].params
+    p, joint = tuned.params, tuned.joint
     law = DepthSmc(p, joint)
     assert np.all(phi >= np.maximum(p.phi0, np.abs(sigma)))                          # (45)
     command = equivalent - p.eta * sigma / (law.design.hb * phi)
@@ -124,10 +125,10 @@ def test_the_integral_surface_places_five_poles_and_removes_the_current_offset()
     for integral in (False, True):
         sc = load_scenario('gao2012_3d', sea='current')
         component = sc.gnc.controllers['depth']
-        depth, joint = component.params
+        depth = component.params
         if integral:
-            depth = replace(depth, model=model, poles=poles)
-        controllers = {**sc.gnc.controllers, 'depth': replace(component, params=(depth, joint))}
+            depth = replace(depth, params=replace(depth.params, model=model, poles=poles))
+        controllers = {**sc.gnc.controllers, 'depth': replace(component, params=depth)}
         sc = replace(sc, gnc=replace(sc.gnc, controllers=controllers))
         res = run_headless(sc, duration=170.0)            # the first level leg, before the step
         late = res.t > 100.0

@@ -113,4 +113,4 @@ def test_run_with_analyze_writes_the_analysis_beside_the_bag(tmp_path: Path) -> 
     (step,) = metrics['depth']['steps']
     assert f'settling (2% band) {step["settling_time_s"]:.1f} s' in out.stdout
     assert {p.name for p in (bag / 'analysis').glob('*.png')} >= {'depth.png', 'sliding_surface.png',
-                                                                    'hydroplane_pitch.png'}
+                                                                    'depth_actuators.png'}

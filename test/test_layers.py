@@ -36,7 +36,7 @@ def layer(module: str) -> str | None:
     parts = module.split('.')
     if parts[0] not in PACKAGES:
         return None
-    if 'nodes' in parts or parts[0] == 'auv_ros' or module in CONTRACT_SHELL:
+    if 'nodes' in parts or parts[0] == 'auv_ros' or '.'.join(parts[:2]) in CONTRACT_SHELL:
         return 'shell'
     if parts[0] == 'auv_msgs_py':
         return 'contract'
@@ -46,7 +46,7 @@ def layer(module: str) -> str | None:
 
 
 def imports(source: str, module: str) -> list[str]:
-    """Every module ``source`` imports (absolute names)."""
+    """Every name ``source`` imports, absolute (``from a import b`` gives ``a.b``: b may be a module)."""
     out = []
     for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.Import):
@@ -55,7 +55,7 @@ def imports(source: str, module: str) -> list[str]:
             base = node.module or ''
             if node.level:
                 base = '.'.join(module.split('.')[:-node.level] + ([base] if base else []))
-            out += [f'{base}.{a.name}' if layer(f'{base}.{a.name}') and not layer(base) else base for a in node.names]
+            out += [f'{base}.{a.name}' for a in node.names]
     return out
 
 
@@ -93,6 +93,8 @@ def test_an_upward_import_is_caught() -> None:
     assert violations('auv_msgs_py.types', 'from auv_dynamics.vehicle import Limits\n')
     assert violations('auv_analysis.report', 'from auv_guidance.los_cte import LosCteGuidance\n')
     assert violations('auv_guidance.nodes.guidance_node', 'from auv_sim.headless import run_headless\n')
+    assert violations('auv_control.limiter', 'from auv_msgs_py import messages as mm\n')   # the rclpy codec
+    assert violations('auv_bag.reader', 'from auv_analysis import trace\n')
     assert not violations('auv_sim.cli', 'from auv_config.scenario import load_scenario\n')
 
 

@@ -30,10 +30,14 @@ class RecorderNode(ScenarioNode):
         path = self.get_parameter('bag').value or f'runs/{self.scenario.name}'
         sc = self.scenario
         topics = [tp.BY_NAME[name] for name in self.record_topics]
-        custom = {'scenario': sc.name, 'sea': sc.sea.name, 'seed': str(sc.seed), 'mode': sc.mode}
-        profile = getattr(sc.gnc.guidance.params, 'depth_profile', None) if sc.gnc is not None else None
-        if profile is not None:   # what the analysis cannot rebuild exactly from the topics
-            custom['depth_profile'] = json.dumps([list(p) for p in zip(profile.distances, profile.depths, strict=True)])
+        custom = {'scenario': sc.name, 'sea': sc.sea.name, 'seed': str(sc.seed), 'mode': sc.mode,
+                  'joints': json.dumps({a.name: a.quantity.value for a in sc.vehicle.actuators})}
+        if sc.gnc is not None:   # what the analysis cannot rebuild exactly from the topics
+            custom['planes'] = json.dumps({plane: list(joints) for plane, joints in sc.gnc.driven.items()})
+            profile = sc.gnc.depth_profile
+            if profile is not None:
+                custom['depth_profile'] = json.dumps([list(p) for p in zip(profile.distances, profile.depths,
+                                                                            strict=True)])
         self.bag = BagWriter(Path(path), topics, custom_data=custom)
         self._latest = 0
         for topic in topics:

@@ -7,14 +7,14 @@ from __future__ import annotations
 import math
 
 from auv_config.fields import Fields
-from auv_config.registry import BuildContext, ControllerEntry, design_model
+from auv_config.registry import BuildContext, OneJoint, design_model, one_joint_controller
 from auv_control.depth_pd import DepthPd, DepthPdParams
 from auv_dynamics.design import DivingDerivatives
 
 NAME = 'depth_pd'
 
 
-def parse(f: Fields, ctx: BuildContext) -> tuple[DepthPdParams, str]:
+def parse(f: Fields, ctx: BuildContext) -> OneJoint:
     f.only(('type', 'k_z', 'max_pitch_deg', 'k_theta', 'k_q'))
     derivatives: DivingDerivatives = design_model(ctx, 'diving', f, NAME)
     d = DepthPdParams()
@@ -25,13 +25,7 @@ def parse(f: Fields, ctx: BuildContext) -> tuple[DepthPdParams, str]:
         k_theta=f.positive('k_theta', d.k_theta),
         k_q=f.number('k_q', d.k_q, low=0.0),
     )
-    return params, derivatives.joint
+    return OneJoint(params, derivatives.joint)
 
 
-ENTRY = ControllerEntry(
-    name=NAME,
-    planes=('depth',),
-    parse=parse,
-    build=lambda params, _ctx: DepthPd(*params),
-    drives=lambda params, _ctx: (params[1],),
-)
+ENTRY = one_joint_controller(NAME, 'depth', parse, DepthPd)

@@ -5,7 +5,7 @@ al. 2012 §3.2 (``auv_control.depth_smc``), designed on the diving model of the 
 from __future__ import annotations
 
 from auv_config.fields import Fields, check_number
-from auv_config.registry import BuildContext, ControllerEntry, design_model
+from auv_config.registry import BuildContext, OneJoint, design_model, one_joint_controller
 from auv_control.depth_smc import DepthSmc, DepthSmcParams, SurfaceDesign
 from auv_control.diving_model import DivingModel
 from auv_dynamics.design import DivingDerivatives
@@ -15,7 +15,7 @@ NAME = 'gao2012_depth_smc'
 INTEGRAL_POLES = (0.0, -0.2, -0.3, -0.4, -0.5)
 
 
-def parse(f: Fields, ctx: BuildContext) -> tuple[DepthSmcParams, str]:
+def parse(f: Fields, ctx: BuildContext) -> OneJoint:
     f.only(('type', 'design_speed', 'poles', 'eta', 'phi0', 'phi_max', 'integral'))
     derivatives: DivingDerivatives = design_model(ctx, 'diving', f, NAME)
     joint = derivatives.joint
@@ -43,14 +43,7 @@ def parse(f: Fields, ctx: BuildContext) -> tuple[DepthSmcParams, str]:
         period=ctx.control_period,
         initial=initial[vehicle.actuator_names.index(joint)] if initial else 0.0,
     )
-    return params, joint
+    return OneJoint(params, joint)
 
 
-ENTRY = ControllerEntry(
-    name=NAME,
-    planes=('depth',),
-    parse=parse,
-    build=lambda params, _ctx: DepthSmc(*params),
-    drives=lambda params, _ctx: (params[1],),
-    diagnostics=True,
-)
+ENTRY = one_joint_controller(NAME, 'depth', parse, DepthSmc, diagnostics=True)

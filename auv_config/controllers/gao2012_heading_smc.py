@@ -5,7 +5,7 @@ on the yaw model of any vehicle whose model class offers yaw derivatives."""
 from __future__ import annotations
 
 from auv_config.fields import Fields
-from auv_config.registry import BuildContext, ControllerEntry, design_model
+from auv_config.registry import BuildContext, OneJoint, design_model, one_joint_controller
 from auv_control.heading_smc import HeadingSmc, HeadingSmcParams
 from auv_control.yaw_model import YawModel
 from auv_dynamics.design import YawDerivatives
@@ -13,7 +13,7 @@ from auv_dynamics.design import YawDerivatives
 NAME = 'gao2012_heading_smc'
 
 
-def parse(f: Fields, ctx: BuildContext) -> tuple[HeadingSmcParams, str]:
+def parse(f: Fields, ctx: BuildContext) -> OneJoint:
     f.only(('type', 'design_speed', 'lam', 'eta1', 'phi1', 'lam2', 'eta2', 'phi2', 'singular_cos'))
     derivatives: YawDerivatives = design_model(ctx, 'yaw', f, NAME)
     d = HeadingSmcParams(YawModel.from_derivatives(derivatives))
@@ -24,13 +24,7 @@ def parse(f: Fields, ctx: BuildContext) -> tuple[HeadingSmcParams, str]:
         lam2=f.positive('lam2', d.lam2), eta2=f.positive('eta2', d.eta2), phi2=f.positive('phi2', d.phi2),
         singular_cos=f.number('singular_cos', d.singular_cos, low=0.0, high=1.0, strict_low=True),
     )
-    return params, derivatives.joint
+    return OneJoint(params, derivatives.joint)
 
 
-ENTRY = ControllerEntry(
-    name=NAME,
-    planes=('heading',),
-    parse=parse,
-    build=lambda params, _ctx: HeadingSmc(*params),
-    drives=lambda params, _ctx: (params[1],),
-)
+ENTRY = one_joint_controller(NAME, 'heading', parse, HeadingSmc)

@@ -29,4 +29,5 @@ def parse(f: Fields, ctx: BuildContext) -> GuidanceParams:
                           f.positive('lookahead', 15.0))
 
 
-ENTRY = GuidanceEntry(name='gao2012_los_cte', parse=parse, build=lambda params, _ctx: LosCteGuidance(params))
+ENTRY = GuidanceEntry(name='gao2012_los_cte', parse=parse, build=lambda params, _ctx: LosCteGuidance(params),
+                      depth_profile=lambda params: params.depth_profile)

@@ -13,21 +13,17 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray
-from nav_msgs.msg import Odometry
 from rclpy.context import Context
 
 from auv_config.gnc import build_controller
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
-from auv_ros.runtime import ScenarioNode, main_for
-from auv_ros.stamp_sync import StampSync
-
-INPUTS = ('nav', 'guidance')
+from auv_ros.runtime import main_for
+from auv_ros.synced_node import SyncedNode
 
 
-class ControllerNode(ScenarioNode):
+class ControllerNode(SyncedNode):
     """One plane's controller; subclasses set ``kind`` and ``plane``."""
 
     plane = ''
@@ -39,28 +35,13 @@ class ControllerNode(ScenarioNode):
         self._joints = gnc.driven[self.plane]
         vehicle = self.scenario.vehicle
         self._fields = tuple(vehicle.actuator(j).quantity.field for j in self._joints)
-        self._sync = StampSync(lambda _t: INPUTS)
         self._cmd = self.publisher(tp.CONTROL_COMMAND)
         self._state = self.publisher(tp.PLANE_STATE[self.plane])
-        self.subscription(tp.NAV_ODOM, self._on_nav)
-        self.subscription(tp.GUIDANCE_STATE, self._on_guidance)
-        self.rejected = 0
+        self.inputs({'nav': (tp.NAV_ODOM, mp.state_from_odometry),
+                     'guidance': (tp.GUIDANCE_STATE, mp.guidance_from_state)})
 
-    def _on_nav(self, msg: Odometry) -> None:
-        self._add(mp.to_ns(msg.header.stamp), 'nav', mp.state_from_odometry(msg))
-
-    def _on_guidance(self, msg: DiagnosticArray) -> None:
-        self._add(mp.to_ns(msg.header.stamp), 'guidance', mp.guidance_from_state(msg))
-
-    def _add(self, t_ns: int, key: str, value: object | None) -> None:
-        if value is None:
-            self.rejected += 1
-            self.get_logger().warning(f'rejected a non-finite {key} input ({self.rejected} so far)')
-            return
-        got = self._sync.add(t_ns, key, value)
-        if got is None:
-            return
-        out = self.law(got['nav'], got['guidance'])
+    def on_inputs(self, t_ns: int, inputs: Mapping[str, Any]) -> None:
+        out = self.law(inputs['nav'], inputs['guidance'])
         if out.diagnostics is not None:
             self._state.publish(mm.sliding_state(t_ns, self.plane, out.diagnostics))
         self._cmd.publish(mm.joint_state(t_ns, self._joints, self._fields, [out.commands[j] for j in self._joints]))

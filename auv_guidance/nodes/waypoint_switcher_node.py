@@ -42,9 +42,9 @@ class WaypointSwitcherNode(ScenarioNode):
         self.subscription(tp.CLOCK, self._on_clock)
         self.subscription(tp.NAV_STATUS, self._on_nav_status)
         self.rejected = 0
-        depths = getattr(gnc.guidance.params, 'depth_profile', None)
+        profile = gnc.depth_profile
         path.publish(mm.path(0, gnc.route.route.waypoints,
-                             depths.depths[0] if depths is not None else self.scenario.initial.position[2]))
+                             profile.depths[0] if profile is not None else self.scenario.initial.position[2]))
         self._status.publish(mm.status('mission', tp.RUNNING, self.mission.reason))
 
     @property
