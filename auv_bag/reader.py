@@ -25,9 +25,8 @@ from mcap.stream_reader import StreamReader
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
-from auv_bag import cdr
 from auv_bag.errors import BagReadError
-from auv_msgs_py import frames
+from auv_msgs_py import cdr, frames
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
 from auv_msgs_py.joints import FIELDS, Quantity
@@ -164,7 +163,7 @@ def _stamp(msg: Any) -> float:
     return mp.to_ns(msg.header.stamp) / 1e9
 
 
-# Each decoder reads the CDR directly (``auv_bag.cdr``) and falls back to rosbags' general
+# Each decoder reads the CDR directly (``auv_msgs_py.cdr``) and falls back to rosbags' general
 # deserializer for anything else (another encoding, an unusual layout); times in seconds.
 def _odometry(raw: bytes, msgtype: str) -> tuple[float, tuple[float, ...], tuple[float, ...]]:
     try:

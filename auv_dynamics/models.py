@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from auv_dynamics import nps_auv2
 from auv_dynamics.dynamics import Dynamics
 from auv_dynamics.vehicle import VehicleParams
-from auv_msgs_py.joints import ActuatorKind, Quantity
+from auv_msgs_py.joints import QUANTITIES, ActuatorKind, Quantity
 
 #: the contract's 6-DOF view of any state: [u v w p q r N E D φ θ ψ] (ν FRD, η NED)
 VIEW = ('u', 'v', 'w', 'p', 'q', 'r', 'north', 'east', 'down', 'roll', 'pitch', 'yaw')
@@ -54,6 +54,13 @@ class ModelClass:
     state: StateLayout = SIX_DOF
     #: linear design derivatives offered to controllers ('yaw', 'diving'), see ``auv_dynamics.design``
     design: Mapping[str, Callable[[VehicleParams], object]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name, kind, quantity in self.actuators:
+            if quantity not in QUANTITIES[kind]:
+                msg = (f'model {self.name}: actuator {name} is a {kind.value}, which commands '
+                       f'{", ".join(q.value for q in QUANTITIES[kind])}, not {quantity.value}')
+                raise ValueError(msg)
 
 
 MODELS: dict[str, ModelClass] = {

@@ -20,12 +20,6 @@ def heading_error(psi: float, beta: float, segment: Segment) -> float:
     return wrap_angle(psi + beta - segment.heading)
 
 
-def cross_track_rates(speed: float, psi_tilde: float, r: float) -> tuple[float, float]:
-    """(ė, ë) with slowly varying sideslip and speed, Gao eqs. (18)-(19):
-    ė = U sin ψ̃, ë = U cos ψ̃ · r."""
-    return speed * math.sin(psi_tilde), speed * math.cos(psi_tilde) * r
-
-
 def los_point(position: Point, segment: Segment, lookahead: float) -> Point:
     """The reference point ``lookahead`` metres ahead of the vehicle's projection on the
     segment line (the look-ahead point of Gao eq. (27); Fossen 2021 §12.4.2)."""

@@ -17,7 +17,6 @@ Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]
 
 MAP_FRAME = 'map'            # ENU world
-ODOM_FRAME = 'odom'
 BASE_FRAME = 'base_link'     # FLU body
 MAP_NED_FRAME = 'map_ned'    # REP-156-style names for the marine frames
 BASE_FRD_FRAME = 'base_link_frd'

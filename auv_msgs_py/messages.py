@@ -19,18 +19,13 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure, Imu, JointState
 
 from auv_msgs_py import frames
-from auv_msgs_py.parse import GUIDANCE_KEYS, LEG_KEYS, NS, SLIDING_KEYS
+from auv_msgs_py.parse import GUIDANCE_KEYS, LEG_KEYS, NS, SLIDING_KEYS, command_from_fields
 from auv_msgs_py.types import DepthReading, DvlReading, GuidanceOutput, ImuReading, Leg, SlidingState
 
 
 def stamp(t_ns: int) -> Time:
     """builtin_interfaces/Time of an integer nanosecond time."""
     return Time(sec=t_ns // NS, nanosec=t_ns % NS)
-
-
-def seconds_to_ns(t: float) -> int:
-    """Round seconds to integer nanoseconds."""
-    return round(t * NS)
 
 
 def clock(t_ns: int) -> Clock:
@@ -128,22 +123,9 @@ def joint_state(t_ns: int, names: Sequence[str], fields: Sequence[str], values: 
 
 def command_from_joint_state(msg: JointState, names: Sequence[str], fields: Sequence[str],
                              previous: Sequence[float]) -> list[float] | None:
-    """Joint values in ``names`` order, each read from its quantity's field; joints the
-    message omits keep ``previous``.
-
-    None if a named joint's value is missing from its array or is not finite.
-    """
-    out = list(previous)
-    index = {n: i for i, n in enumerate(names)}
-    for k, name in enumerate(msg.name):
-        i = index.get(name)
-        if i is None:
-            continue
-        arr = getattr(msg, fields[i])
-        if k >= len(arr) or not math.isfinite(arr[k]):
-            return None
-        out[i] = float(arr[k])
-    return out
+    """``parse.command_from_fields`` of a JointState message."""
+    return command_from_fields(msg.name, {'position': msg.position, 'velocity': msg.velocity, 'effort': msg.effort},
+                               names, fields, previous)
 
 
 def status(name: str, state: str, reason: str = '', values: Mapping[str, object] | None = None,
@@ -243,26 +225,3 @@ def reading(t_ns: int, value: ImuReading | DvlReading | DepthReading, variances:
     if isinstance(value, DvlReading):
         return dvl(t_ns, value.velocity, *variances)
     return depth(t_ns, value.pressure, *variances)
-
-
-def imu_reading(msg: Imu) -> ImuReading | None:
-    """The marine-frame IMU reading of an Imu message, or None if not finite."""
-    o, a, f = msg.orientation, msg.angular_velocity, msg.linear_acceleration
-    raw = (o.x, o.y, o.z, o.w, a.x, a.y, a.z, f.x, f.y, f.z)
-    if not all(map(math.isfinite, raw)):
-        return None
-    return ImuReading(frames.quaternion_enu_to_attitude_ned((o.x, o.y, o.z, o.w)),
-                      frames.flu_to_frd((a.x, a.y, a.z)), frames.flu_to_frd((f.x, f.y, f.z)))
-
-
-def dvl_reading(msg: TwistWithCovarianceStamped) -> DvlReading | None:
-    """The FRD velocity of a DVL message, or None if not finite."""
-    v = msg.twist.twist.linear
-    if not all(map(math.isfinite, (v.x, v.y, v.z))):
-        return None
-    return DvlReading(frames.flu_to_frd((v.x, v.y, v.z)))
-
-
-def depth_reading(msg: FluidPressure) -> DepthReading | None:
-    """The pressure of a FluidPressure message, or None if not finite."""
-    return DepthReading(msg.fluid_pressure) if math.isfinite(msg.fluid_pressure) else None

@@ -58,8 +58,6 @@ KINDS: dict[str, NodeKind] = {k.name: k for k in (
              _names(tp.CONTROL_COMMAND, tp.MISSION_STATUS, tp.CLOCK)),
     NodeKind('recorder', 'auv_bag.nodes.recorder_node', (), ()),
 )}
-#: the controller node of each plane
-PLANE_NODES = {k.plane: k.name for k in KINDS.values() if k.plane is not None}
 #: nodes that are always there in every graph, and the one stopped last
 REQUIRED = ('plant',)
 RECORDER = 'recorder'

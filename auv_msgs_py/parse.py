@@ -9,7 +9,7 @@ from typing import Any
 
 from auv_msgs_py import frames
 from auv_msgs_py.mission import Segment
-from auv_msgs_py.types import GuidanceOutput, Leg, Mode, SlidingState
+from auv_msgs_py.types import DepthReading, DvlReading, GuidanceOutput, ImuReading, Leg, Mode, SlidingState
 
 NS = 1_000_000_000
 
@@ -50,6 +50,27 @@ def state_from_pose_twist(pose: Sequence[float], twist: Sequence[float]) -> list
     ]
 
 
+def imu_reading(orientation: Sequence[float], rates: Sequence[float], force: Sequence[float]) -> ImuReading | None:
+    """The marine-frame IMU reading of an Imu's ENU/FLU orientation (x y z w), angular velocity
+    and linear acceleration, or None if not finite."""
+    if not all(map(math.isfinite, (*orientation, *rates, *force))):
+        return None
+    return ImuReading(frames.quaternion_enu_to_attitude_ned(tuple(orientation)),  # type: ignore[arg-type]
+                      frames.flu_to_frd(tuple(rates)), frames.flu_to_frd(tuple(force)))  # type: ignore[arg-type]
+
+
+def dvl_reading(linear: Sequence[float]) -> DvlReading | None:
+    """The FRD velocity of a DVL's FLU linear velocity, or None if not finite."""
+    if not all(map(math.isfinite, linear)):
+        return None
+    return DvlReading(frames.flu_to_frd(tuple(linear)))  # type: ignore[arg-type]
+
+
+def depth_reading(pressure: float) -> DepthReading | None:
+    """The pressure reading, or None if not finite."""
+    return DepthReading(pressure) if math.isfinite(pressure) else None
+
+
 def status_values(msg: Any) -> dict[str, str]:
     """The key/values of a DiagnosticStatus as a dict."""
     return {kv.key: kv.value for kv in msg.values}
@@ -57,39 +78,62 @@ def status_values(msg: Any) -> dict[str, str]:
 
 def guidance_from_state(msg: Any) -> GuidanceOutput | None:
     """The GuidanceOutput of a /guidance/state message, or None if malformed or not finite."""
+    return guidance_from_values(first_status_values(msg))
+
+
+def guidance_from_values(kv: Mapping[str, str] | None) -> GuidanceOutput | None:
+    """The GuidanceOutput of the key/values of a /guidance/state status, or None."""
     try:
-        kv = {v.key: v.value for v in msg.status[0].values}
-        numbers = [float(kv[k]) for k in GUIDANCE_KEYS[2:]]
+        numbers = [float(kv[k]) for k in GUIDANCE_KEYS[2:]]  # type: ignore[index]
         out = GuidanceOutput(
-            waypoint=int(kv['waypoint']), mode=Mode(kv['mode']),
+            waypoint=int(kv['waypoint']), mode=Mode(kv['mode']),  # type: ignore[index]
             cross_track_error=numbers[0], path_heading=numbers[1], heading_error=numbers[2],
             desired_heading=numbers[3], distance_to_go=numbers[4], reference=(numbers[5], numbers[6]),
             along_track=numbers[7], depth=numbers[8], depth_rate=numbers[9],
         )
-    except (IndexError, KeyError, ValueError):
+    except (KeyError, ValueError, TypeError):
         return None
     return out if all(map(math.isfinite, numbers)) else None
 
 
 def leg_from_state(msg: Any) -> Leg | None:
     """The Leg of a /guidance/leg message, or None if malformed or not finite."""
+    return leg_from_values(first_status_values(msg))
+
+
+def leg_from_values(kv: Mapping[str, str] | None) -> Leg | None:
+    """The Leg of the key/values of a /guidance/leg status, or None."""
     try:
-        kv = {v.key: v.value for v in msg.status[0].values}
-        n0, e0, n1, e1, length, heading, along = (float(kv[k]) for k in LEG_KEYS[1:])
-        index = int(kv['index'])
-    except (IndexError, KeyError, ValueError):
+        n0, e0, n1, e1, length, heading, along = (float(kv[k]) for k in LEG_KEYS[1:])  # type: ignore[index]
+        index = int(kv['index'])  # type: ignore[index]
+    except (KeyError, ValueError, TypeError):
         return None
     if not all(map(math.isfinite, (n0, e0, n1, e1, length, heading, along))):
         return None
     return Leg(index, Segment((n0, e0), (n1, e1), length, heading), along)
 
 
-def sliding_from_state(msg: Any) -> SlidingState | None:
-    """The SlidingState of a /control/<plane>/state message, or None if malformed."""
-    try:
-        return sliding_from_values({v.key: v.value for v in msg.status[0].values})
-    except IndexError:
-        return None
+def first_status_values(msg: Any) -> dict[str, str] | None:
+    """The key/values of the first status of a DiagnosticArray (None if it has none)."""
+    return {v.key: v.value for v in msg.status[0].values} if msg.status else None
+
+
+def command_from_fields(names_in: Sequence[str], arrays: Mapping[str, Sequence[float]], names: Sequence[str],
+                        fields: Sequence[str], previous: Sequence[float]) -> list[float] | None:
+    """Joint values in ``names`` order from a JointState's ``names_in`` and its ``arrays``
+    (position, velocity, effort), each joint read from its quantity's field; joints the
+    message omits keep ``previous``. None if a named joint's value is missing or not finite."""
+    out = list(previous)
+    index = {n: i for i, n in enumerate(names)}
+    for k, name in enumerate(names_in):
+        i = index.get(name)
+        if i is None:
+            continue
+        arr = arrays[fields[i]]
+        if k >= len(arr) or not math.isfinite(arr[k]):
+            return None
+        out[i] = float(arr[k])
+    return out
 
 
 def sliding_from_values(kv: Mapping[str, str]) -> SlidingState | None:

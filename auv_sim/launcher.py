@@ -3,11 +3,11 @@ watch it, stop it in order, summarise.
 
 Multi-process (default): every node in its own process — ``ros2 run auv_gnc <node>`` when a
 ROS 2 install provides the package, else ``python -c`` calling the kind's entry function
-(``auv_msgs_py.node_kinds``) — with parameters from the
-scenario, a fresh ROS_DOMAIN_ID and localhost-only discovery. In-process: the same node
-classes on one EventsExecutor in this process. A monitor node follows /clock,
-/mission/status and /sim/plant_status; the run ends on mission complete/aborted, the
-plant's time limit, a node dying, or a stall. Nodes are stopped with SIGINT, the recorder
+(``auv_msgs_py.node_kinds``) — with parameters from the scenario, a fresh ROS_DOMAIN_ID and
+localhost-only discovery. In-process: the same node classes on one EventsExecutor in this
+process. A monitor node follows /mission/status and /sim/plant_status (the plant's own steps
+and sim time); the run ends on mission complete/aborted, the plant's time limit, a node dying,
+or a stall. Nodes are stopped with SIGINT, the recorder
 last so it sees everything; stragglers are killed so no orphan is left.
 """
 
@@ -31,7 +31,6 @@ from rclpy.context import Context
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
-from rosgraph_msgs.msg import Clock
 
 from auv_config.scenario import Scenario
 from auv_msgs_py import parse as mp
@@ -94,8 +93,6 @@ def node_parameters(kind: str, opts: RunOptions, scenario: Scenario) -> dict[str
     """ROS parameters of one node of the run."""
     params: dict[str, Any] = {'scenario': opts.scenario_ref, 'mode': opts.mode, 'seed': scenario.seed,
                               'sea': scenario.sea.name}
-    if kind != 'plant':
-        params['use_sim_time'] = True
     if kind == 'recorder':
         params['bag'] = str(opts.bag)
     return params
@@ -137,19 +134,23 @@ class Monitor(Node):
         self.plant: dict[str, str] = {}
         self.limiter: dict[str, str] = {}
         self.last_progress = time.monotonic()
-        self.create_subscription(Clock, tp.CLOCK.name, self._on_clock, to_rclpy(tp.CLOCK.qos))
-        for topic, attr in ((tp.MISSION_STATUS, 'mission'), (tp.PLANT_STATUS, 'plant'),
-                            (tp.LIMITER_STATUS, 'limiter')):
+        for topic, attr in ((tp.MISSION_STATUS, 'mission'), (tp.LIMITER_STATUS, 'limiter')):
             self.create_subscription(DiagnosticStatus, topic.name, self._setter(attr), to_rclpy(topic.qos))
+        self.create_subscription(DiagnosticStatus, tp.PLANT_STATUS.name, self._on_plant, to_rclpy(tp.PLANT_STATUS.qos))
 
     def _setter(self, attr: str) -> Callable[[DiagnosticStatus], None]:
         def on_status(msg: DiagnosticStatus) -> None:
             setattr(self, attr, mp.status_values(msg))
         return on_status
 
-    def _on_clock(self, msg: Clock) -> None:
-        self.sim_time = mp.to_ns(msg.clock) / 1e9
-        self.last_progress = time.monotonic()
+    def _on_plant(self, msg: DiagnosticStatus) -> None:
+        """The plant's own step count and sim time (every 20 steps and when it stops): progress
+        without taking every /clock message."""
+        values = mp.status_values(msg)
+        if values.get('steps') != self.plant.get('steps'):
+            self.last_progress = time.monotonic()
+        self.plant = values
+        self.sim_time = float(values.get('sim_time', self.sim_time))
 
     def outcome(self) -> tuple[str, bool] | None:
         """(why the run is over, whether the mission completed), or None while it runs.

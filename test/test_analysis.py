@@ -156,8 +156,8 @@ def test_compare_puts_runs_side_by_side(tmp_path: Path) -> None:
 
 
 def test_fast_cdr_readers_agree_with_rosbags() -> None:
-    from auv_bag import cdr
     from auv_bag.reader import TYPESTORE
+    from auv_msgs_py import cdr
 
     x = [1.5, -0.1, 0.02, 0.01, -0.03, 0.2, 10.0, -5.0, 30.0, 0.05, -0.1, 2.0]
     raw = serialize_message(mm.odometry(123_456_789_012, x, covariance=[0.1 * i for i in range(36)]))

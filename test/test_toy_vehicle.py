@@ -163,3 +163,9 @@ def test_the_toy_flies_the_same_as_a_node_graph(toy_scenario: Path, tmp_path: Pa
     truth = read_bag(tmp_path / 'bag').truth
     n = len(res.t)
     np.testing.assert_allclose(truth.values[:n, 6:8], res.x[:n, 6:8], rtol=0, atol=1e-6)
+
+
+def test_a_model_class_whose_actuator_commands_the_wrong_quantity_is_refused() -> None:
+    with pytest.raises(ValueError, match='rudder is a fin, which commands angle, not force'):
+        ModelClass(name='bad', actuators=(('rudder', ActuatorKind.FIN, Quantity.FORCE),), required_data={},
+                   make_dynamics=_dynamics)

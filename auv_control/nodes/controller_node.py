@@ -17,8 +17,8 @@ from rclpy.context import Context
 
 from auv_config.gnc import build_controller
 from auv_msgs_py import messages as mm
-from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_ros import raw_inputs
 from auv_ros.runtime import main_for
 from auv_ros.synced_node import SyncedNode
 
@@ -37,14 +37,13 @@ class ControllerNode(SyncedNode):
         self._fields = tuple(vehicle.actuator(j).quantity.field for j in self._joints)
         self._cmd = self.publisher(tp.CONTROL_COMMAND)
         self._state = self.publisher(tp.PLANE_STATE[self.plane])
-        self.inputs({'nav': (tp.NAV_ODOM, mp.state_from_odometry),
-                     'guidance': (tp.GUIDANCE_STATE, mp.guidance_from_state)})
+        self.inputs({'nav': (tp.NAV_ODOM, raw_inputs.state), 'guidance': (tp.GUIDANCE_STATE, raw_inputs.guidance)})
 
     def on_inputs(self, t_ns: int, inputs: Mapping[str, Any]) -> None:
         out = self.law(inputs['nav'], inputs['guidance'])
-        if out.diagnostics is not None:
-            self._state.publish(mm.sliding_state(t_ns, self.plane, out.diagnostics))
         self._cmd.publish(mm.joint_state(t_ns, self._joints, self._fields, [out.commands[j] for j in self._joints]))
+        if out.diagnostics is not None:   # after the command: the limiter is waiting for that
+            self._state.publish(mm.sliding_state(t_ns, self.plane, out.diagnostics))
 
 
 class HeadingControllerNode(ControllerNode):

@@ -20,12 +20,12 @@ from typing import Any
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.context import Context
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import JointState
 
 from auv_config.gnc import build_command
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_ros import raw_inputs
 from auv_ros.runtime import ScenarioNode, main_for
 from auv_ros.stamp_sync import StampSync
 
@@ -45,7 +45,7 @@ class LimiterNode(ScenarioNode):
         self._sync = StampSync(lambda _t: self._driven)
         self._out = self.publisher(tp.ACTUATOR_COMMAND)
         self._status = self.publisher(tp.LIMITER_STATUS)
-        self.subscription(tp.CONTROL_COMMAND, self._on_command)
+        self.subscription(tp.CONTROL_COMMAND, self._on_command, raw=True)
         self.subscription(tp.MISSION_STATUS, self._on_mission)
         self.subscription(tp.CLOCK, self._on_clock)
         self._now_ns = 0
@@ -55,14 +55,14 @@ class LimiterNode(ScenarioNode):
     def failsafe(self) -> bool:
         return self.stage.failsafe
 
-    def _on_command(self, msg: JointState) -> None:
-        t_ns = mp.to_ns(msg.header.stamp)
-        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fields, self.limiter.output)
+    def _on_command(self, raw: bytes) -> None:
+        t_ns, names, arrays = raw_inputs.joint_state(raw)
+        command = mp.command_from_fields(names, arrays, self.joint_names, self.joint_fields, self.limiter.output)
         if not self._driven:
             self._answer(t_ns, command)
             return
         got = None
-        for name in msg.name:
+        for name in names:
             if name in self._driven:
                 i = self.joint_names.index(name)
                 got = self._sync.add(t_ns, name, command[i] if command is not None else math.nan)

@@ -16,7 +16,6 @@ from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.context import Context
-from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, String
 
 from auv_config.world import world_config
@@ -24,6 +23,7 @@ from auv_dynamics.world import World
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_ros import raw_inputs
 from auv_ros.runtime import ScenarioNode, main_for
 
 STATUS_EVERY = 20  # control steps between /sim/plant_status messages
@@ -45,7 +45,7 @@ class PlantNode(ScenarioNode):
         self._pub = {t.name: self.publisher(t) for t in (
             tp.CLOCK, tp.TRUTH_ODOM, tp.CURRENT, tp.WAVE_ELEVATION, tp.ACTUATOR_STATE, tp.PLANT_STATUS)}
         self._sensor_pub = {s.kind: self.publisher(tp.INPUT_TOPICS[s.kind]) for s in sc.sensors}
-        self.subscription(tp.ACTUATOR_COMMAND, self._on_command)
+        self.subscription(tp.ACTUATOR_COMMAND, self._on_command, raw=True)
         self.subscription(tp.MISSION_STATUS, self._on_mission)
         self.create_subscription(String, tp.GRAPH_READY.name, self._on_ready_msg,
                                  self._ready_pub.qos_profile)
@@ -88,11 +88,12 @@ class PlantNode(ScenarioNode):
     def _publish_step(self) -> None:
         w = self.world
         t_ns = w.time_ns
-        self._pub[tp.CLOCK.name].publish(mm.clock(t_ns))
+        # the lockstep chain starts at the sensors (or the truth, for a truth navigator): first out
         self._pub[tp.TRUTH_ODOM.name].publish(mm.odometry(t_ns, w.plant.view()))
         for name, reading in w.sample_sensors().items():
             if reading is not None:
                 self._sensor_pub[name].publish(mm.reading(t_ns, reading, self._var[name]))
+        self._pub[tp.CLOCK.name].publish(mm.clock(t_ns))
         self._pub[tp.CURRENT.name].publish(mm.current(t_ns, w.plant.current_ned))
         self._pub[tp.WAVE_ELEVATION.name].publish(Float64(data=w.plant.wave_elevation()))
         self._pub[tp.ACTUATOR_STATE.name].publish(
@@ -108,10 +109,11 @@ class PlantNode(ScenarioNode):
         self.world.step(self._command)
         self._publish_step()
 
-    def _on_command(self, msg: JointState) -> None:
+    def _on_command(self, raw: bytes) -> None:
         if self.state != 'running':
             return
-        command = mm.command_from_joint_state(msg, self.joint_names, self.joint_fields, self._command)
+        t_ns, names, arrays = raw_inputs.joint_state(raw)
+        command = mp.command_from_fields(names, arrays, self.joint_names, self.joint_fields, self._command)
         if command is None:
             self.rejected += 1
             self.get_logger().warning(f'rejected non-finite /actuators/command ({self.rejected} so far)')
@@ -119,7 +121,7 @@ class PlantNode(ScenarioNode):
             if command is not None:
                 self._command = command
             return
-        if mp.to_ns(msg.header.stamp) != self.world.time_ns:
+        if t_ns != self.world.time_ns:
             self.stale += 1
             return
         if command is not None:

@@ -15,8 +15,8 @@ from rclpy.context import Context
 
 from auv_config.gnc import build_guidance
 from auv_msgs_py import messages as mm
-from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_ros import raw_inputs
 from auv_ros.runtime import main_for
 from auv_ros.synced_node import SyncedNode
 
@@ -31,7 +31,7 @@ class GuidanceNode(SyncedNode):
         self.guidance = build_guidance(self.require_gnc(), self.scenario.context)
         self._state = self.publisher(tp.GUIDANCE_STATE)
         self._reference = self.publisher(tp.GUIDANCE_REFERENCE)
-        self.inputs({'nav': (tp.NAV_ODOM, mp.state_from_odometry), 'leg': (tp.GUIDANCE_LEG, mp.leg_from_state)})
+        self.inputs({'nav': (tp.NAV_ODOM, raw_inputs.state), 'leg': (tp.GUIDANCE_LEG, raw_inputs.leg)})
 
     def on_inputs(self, t_ns: int, inputs: Mapping[str, Any]) -> None:
         g = self.guidance.update(inputs['nav'], inputs['leg'])

@@ -18,14 +18,14 @@ from rclpy.context import Context
 
 from auv_config.gnc import build_navigation
 from auv_msgs_py import messages as mm
-from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_ros import raw_inputs
 from auv_ros.runtime import ScenarioNode, main_for
 from auv_ros.stamp_sync import StampSync
 
 STATUS_EVERY = 20
-#: input name → the parser of its message (None for a non-finite one)
-PARSERS = {'imu': mm.imu_reading, 'dvl': mm.dvl_reading, 'depth': mm.depth_reading, 'truth': mp.state_from_odometry}
+#: input name → the decoder of its serialized message (value None for a non-finite one)
+DECODERS = {'imu': raw_inputs.imu, 'dvl': raw_inputs.dvl, 'depth': raw_inputs.depth, 'truth': raw_inputs.state}
 
 
 class NavigatorNode(ScenarioNode):
@@ -45,19 +45,18 @@ class NavigatorNode(ScenarioNode):
         self._n = 0
         self._sync = StampSync(self.stage.due)
         for name in self.stage.reads:
-            parse = PARSERS[name]
+            decode = DECODERS[name]
             self.subscription(tp.INPUT_TOPICS[name],
-                              lambda m, name=name, parse=parse: self._on_input(name, m, parse(m)))
+                              lambda raw, name=name, decode=decode: self._on_input(name, *decode(raw)), raw=True)
 
     @property
     def fault(self) -> str | None:
         return self.stage.fault
 
-    def _on_input(self, key: str, msg: Any, reading: object | None) -> None:
+    def _on_input(self, key: str, t_ns: int, reading: object | None) -> None:
         if reading is None:
             self.rejected += 1
             self.get_logger().warning(f'rejected non-finite {key} reading ({self.rejected} so far)')
-        t_ns = mp.to_ns(msg.header.stamp)
         self.stage.seen(key, t_ns)
         fault = self.stage.check(t_ns)
         if fault is not None:

@@ -15,7 +15,6 @@ from collections.abc import Mapping
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
-from nav_msgs.msg import Odometry
 from rclpy.context import Context
 from rosgraph_msgs.msg import Clock
 
@@ -23,6 +22,7 @@ from auv_config.gnc import build_mission
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_ros import raw_inputs
 from auv_ros.runtime import ScenarioNode, main_for
 
 
@@ -38,7 +38,7 @@ class WaypointSwitcherNode(ScenarioNode):
         self._leg = self.publisher(tp.GUIDANCE_LEG)
         self._status = self.publisher(tp.MISSION_STATUS)
         path = self.publisher(tp.MISSION_PATH)
-        self.subscription(tp.NAV_ODOM, self._on_nav)
+        self.subscription(tp.NAV_ODOM, self._on_nav, raw=True)
         self.subscription(tp.CLOCK, self._on_clock)
         self.subscription(tp.NAV_STATUS, self._on_nav_status)
         self.rejected = 0
@@ -51,13 +51,12 @@ class WaypointSwitcherNode(ScenarioNode):
     def state(self) -> str:
         return self.mission.state
 
-    def _on_nav(self, msg: Odometry) -> None:
-        x = mp.state_from_odometry(msg)
+    def _on_nav(self, raw: bytes) -> None:
+        t_ns, x = raw_inputs.state(raw)
         if x is None:
             self.rejected += 1
             self.get_logger().warning(f'rejected non-finite /nav/odom ({self.rejected} so far)')
             return
-        t_ns = mp.to_ns(msg.header.stamp)
         was = self.mission.state
         leg = self.mission.step(t_ns, x)
         if leg is not None:

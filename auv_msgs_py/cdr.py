@@ -1,10 +1,12 @@
-"""Fast readers of the three message types the analysis decodes most (Odometry, JointState,
-DiagnosticArray) straight from little-endian CDR (OMG CDR as ROS 2 writes it: a 4-byte
-encapsulation header, then fields aligned to their size relative to the data start).
+"""Fast readers of the message types the nodes and the analysis decode most (Odometry,
+JointState, DiagnosticArray, and the sensors' Imu, TwistWithCovarianceStamped, FluidPressure)
+straight from little-endian CDR (OMG CDR as ROS 2 writes it: a
+4-byte encapsulation header, then fields aligned to their size relative to the data start).
 
-rosbags' general deserializer builds every nested message object; these read only the
-fields the analysis keeps, several times faster. Anything unexpected (big-endian data, a
-malformed buffer) raises ``ValueError`` and the caller falls back to rosbags.
+A general deserializer (rclpy's, rosbags') builds every nested message object; these read
+only the fields that are kept, ~20x faster for an Odometry. Anything unexpected (big-endian
+data, a malformed buffer) raises ``ValueError`` (or ``struct.error``) and the caller falls back
+to the general deserializer.
 """
 
 from __future__ import annotations
@@ -15,6 +17,9 @@ _U32 = struct.Struct('<I')
 _STAMP = struct.Struct('<iI')
 _POSE = struct.Struct('<7d')
 _TWIST = struct.Struct('<6d')
+_QUAT = struct.Struct('<4d')
+_VEC3 = struct.Struct('<3d')
+_F64 = struct.Struct('<d')
 _CDR_LE = (b'\x00\x01', b'\x00\x03')  # plain and parameter-list little endian
 _COV = 36 * 8
 
@@ -80,6 +85,34 @@ def joint_state(raw: bytes | memoryview
     velocity, off = _doubles(b, off)
     effort, off = _doubles(b, off)
     return t, tuple(names), position, velocity, effort
+
+
+def imu(raw: bytes | memoryview) -> tuple[int, tuple[float, ...], tuple[float, ...], tuple[float, ...]]:
+    """(stamp ns, orientation (x y z w), angular velocity, linear acceleration) of a sensor_msgs/Imu."""
+    b = _check(raw)
+    t, off = _header(b)
+    off += -off % 8
+    orientation = _QUAT.unpack_from(b, off)
+    off += 4 * 8 + 9 * 8                 # the quaternion and its covariance
+    rates = _VEC3.unpack_from(b, off)
+    off += 3 * 8 + 9 * 8
+    return t, orientation, rates, _VEC3.unpack_from(b, off)
+
+
+def twist_linear(raw: bytes | memoryview) -> tuple[int, tuple[float, ...]]:
+    """(stamp ns, linear velocity) of a geometry_msgs/TwistWithCovarianceStamped."""
+    b = _check(raw)
+    t, off = _header(b)
+    off += -off % 8
+    return t, _VEC3.unpack_from(b, off)
+
+
+def fluid_pressure(raw: bytes | memoryview) -> tuple[int, float]:
+    """(stamp ns, pressure Pa) of a sensor_msgs/FluidPressure."""
+    b = _check(raw)
+    t, off = _header(b)
+    off += -off % 8
+    return t, _F64.unpack_from(b, off)[0]
 
 
 def diagnostic_values(raw: bytes | memoryview) -> tuple[int, dict[str, str]]:
