@@ -157,3 +157,20 @@ def test_bad_closed_loop_scenarios_name_the_field(tmp_path: Path, changes: dict,
         data['command_source']['route']['waypoints'][1][0] = math.nan
     with pytest.raises(ConfigError, match=message):
         load_scenario(str(_write(tmp_path, data)))
+
+
+def test_a_sea_inline_or_from_a_file_is_validated_like_a_named_one(tmp_path: Path) -> None:
+    named = load_scenario('turning_circle', sea='current').sea.current
+    seas = yaml.safe_load((Path(__file__).parents[1] / 'config/seas.yaml').read_text())
+    inline = load_scenario(str(_write(tmp_path, _with(sea=seas['current'])))).sea
+    assert inline.name == 'inline' and inline.current == named and inline.waves is None
+    sea_file = _write(tmp_path, {'waves': {'hs': 2.0, 'tp': 8.0}}, 'my_sea.yaml')
+    from_file = load_scenario('turning_circle', sea=str(sea_file)).sea
+    assert from_file.name == 'my_sea' and from_file.waves is not None and from_file.waves.hs == 2.0
+    with pytest.raises(ConfigError, match=r'^scenario\.sea\.current\.speed: must be a finite number in \[0, 1\]'):
+        load_scenario(str(_write(tmp_path, _with(sea={'current': {**seas['current']['current'], 'speed': 5.0}}))))
+    bad_file = _write(tmp_path, {'waves': {'hs': -1.0, 'tp': 8.0}}, 'bad_sea.yaml')
+    with pytest.raises(ConfigError, match=r'bad_sea\.yaml\.waves\.hs: must be a finite number > 0, got -1'):
+        load_scenario('turning_circle', sea=str(bad_file))
+    with pytest.raises(ConfigError, match=r'^sea: no such file'):
+        load_scenario('turning_circle', sea=str(tmp_path / 'none.yaml'))
