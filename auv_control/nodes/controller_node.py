@@ -10,15 +10,15 @@ gets no command from here (the limiter holds it).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from rclpy.context import Context
 
+from auv_config.controllers import CONTROLLERS
 from auv_config.gnc import build_controller
 from auv_msgs_py import messages as mm
 from auv_msgs_py import topics as tp
-from auv_ros import raw_inputs
 from auv_ros.runtime import main_for
 from auv_ros.synced_node import SyncedNode
 
@@ -37,10 +37,10 @@ class ControllerNode(SyncedNode):
         self._fields = tuple(vehicle.actuator(j).quantity.field for j in self._joints)
         self._cmd = self.publisher(tp.CONTROL_COMMAND)
         self._state = self.publisher(tp.PLANE_STATE[self.plane])
-        self.inputs({'nav': (tp.NAV_ODOM, raw_inputs.state), 'guidance': (tp.GUIDANCE_STATE, raw_inputs.guidance)})
+        self.read(CONTROLLERS[gnc.controllers[self.plane].type].reads)
 
-    def on_inputs(self, t_ns: int, inputs: Mapping[str, Any]) -> None:
-        out = self.law(inputs['nav'], inputs['guidance'])
+    def on_inputs(self, t_ns: int, values: Sequence[Any]) -> None:
+        out = self.law(*values)
         self._cmd.publish(mm.joint_state(t_ns, self._joints, self._fields, [out.commands[j] for j in self._joints]))
         if out.diagnostics is not None:   # after the command: the limiter is waiting for that
             self._state.publish(mm.sliding_state(t_ns, self.plane, out.diagnostics))

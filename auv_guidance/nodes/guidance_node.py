@@ -8,15 +8,15 @@ along-track distance, depth reference and its rate) and the reference pose on
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from rclpy.context import Context
 
 from auv_config.gnc import build_guidance
+from auv_config.guidance import GUIDANCE
 from auv_msgs_py import messages as mm
 from auv_msgs_py import topics as tp
-from auv_ros import raw_inputs
 from auv_ros.runtime import main_for
 from auv_ros.synced_node import SyncedNode
 
@@ -28,13 +28,14 @@ class GuidanceNode(SyncedNode):
 
     def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
         super().__init__(context, overrides)
-        self.guidance = build_guidance(self.require_gnc(), self.scenario.context)
+        gnc = self.require_gnc()
+        self.guidance = build_guidance(gnc, self.scenario.context)
         self._state = self.publisher(tp.GUIDANCE_STATE)
         self._reference = self.publisher(tp.GUIDANCE_REFERENCE)
-        self.inputs({'nav': (tp.NAV_ODOM, raw_inputs.state), 'leg': (tp.GUIDANCE_LEG, raw_inputs.leg)})
+        self.read(GUIDANCE[gnc.guidance.type].reads)
 
-    def on_inputs(self, t_ns: int, inputs: Mapping[str, Any]) -> None:
-        g = self.guidance.update(inputs['nav'], inputs['leg'])
+    def on_inputs(self, t_ns: int, values: Sequence[Any]) -> None:
+        g = self.guidance.update(*values)
         self._state.publish(mm.guidance_state(t_ns, g))
         self._reference.publish(mm.pose_stamped(t_ns, g.reference[0], g.reference[1], g.depth, g.desired_heading))
 
