@@ -17,6 +17,8 @@ def _node_scripts() -> list[str]:
     from auv_msgs_py.node_kinds import console_scripts
 
     return console_scripts()
+
+
 CONFIG = [str(p) for p in Path('config').rglob('*.yaml')]
 
 
@@ -42,7 +44,6 @@ setup(
     python_requires='>=3.11',
     description='AUV simulation and the GNC of four published papers on ROS 2 Jazzy.',
     license='Apache-2.0',
-    tests_require=['pytest'],
     entry_points={
         'console_scripts': ['auv-sim = auv_sim.cli:main', *_node_scripts()],
     },
