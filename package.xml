@@ -19,6 +19,11 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- from PyPI (rosdep keys exist only for some): the compiled plant kernels, campaigns -->
+  <exec_depend>python3-numba</exec_depend>
+  <exec_depend>python3-distributed</exec_depend>
+  <exec_depend>python3-pyarrow</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

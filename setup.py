@@ -7,7 +7,7 @@ from setuptools import find_packages, setup
 
 PACKAGE = 'auv_gnc'
 PACKAGES = ('auv_msgs_py', 'auv_dynamics', 'auv_guidance', 'auv_control', 'auv_pipeline', 'auv_config', 'auv_ros',
-            'auv_bag', 'auv_analysis', 'auv_sim')
+            'auv_bag', 'auv_analysis', 'auv_sim', 'auv_campaign')
 
 
 def _node_scripts() -> list[str]:
@@ -39,7 +39,8 @@ setup(
     version='0.1.0',
     packages=find_packages(include=[f'{p}*' for p in PACKAGES]),
     data_files=_data_files(),
-    install_requires=['setuptools', 'numpy', 'pyyaml', 'mcap', 'rosbags', 'matplotlib'],
+    install_requires=['setuptools', 'numpy', 'pyyaml', 'mcap', 'rosbags', 'matplotlib', 'numba', 'distributed',
+                      'pyarrow', 'tqdm'],
     zip_safe=True,
     python_requires='>=3.11',
     description='AUV simulation and the GNC of four published papers on ROS 2 Jazzy.',

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from auv_config.disturbance import parse_disturbance
@@ -19,6 +19,7 @@ from auv_config.fields import ANGLE_DEG, DEPTH_M, DISTANCE_M, Fields, shown
 from auv_config.files import config_dir, is_file, read_yaml
 from auv_config.gnc import GncConfig, parse_gnc
 from auv_config.joints import joint_keys, joint_values
+from auv_config.model_error import parse_model_error
 from auv_config.obstacles import ObstaclesConfig, parse_obstacles
 from auv_config.overrides import TOP_KEYS, apply_sets
 from auv_config.registry import BuildContext
@@ -79,6 +80,10 @@ class Scenario:
     mode: str
     disturbance: DisturbanceParams | None = None
     obstacles: ObstaclesConfig | None = None
+    #: the coefficient factors of ``model_error:`` (section → key → factor; empty: none), and the
+    #: vehicle they make, which the plant integrates (``auv_config.model_error``)
+    model_error: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
+    plant_vehicle: VehicleParams | None = None
 
     @property
     def duration(self) -> float:
@@ -260,6 +265,8 @@ def load_scenario(
             if 'obstacles' in inputs:
                 raise ConfigError(f'{source.where("controllers")}.{plane}: its obstacle avoidance needs the '
                                   'scenario\'s obstacles section (obstacles: {sensor, list})')
+    model_error, plant_vehicle = (parse_model_error(f.sub('model_error'), vehicle) if f.has('model_error')
+                                  else ({}, None))
     return Scenario(
         name=_name(f),
         description=f.string('description', ''),
@@ -276,5 +283,7 @@ def load_scenario(
         mode=mode,
         disturbance=parse_disturbance(f.sub('disturbance')) if f.has('disturbance') else None,
         obstacles=parse_obstacles(f.sub('obstacles'), timing.control_period) if f.has('obstacles') else None,
+        model_error=model_error,
+        plant_vehicle=plant_vehicle,
     )
 

@@ -159,7 +159,7 @@ def _data(f: Fields, model: ModelClass) -> dict[str, Mapping[str, float]]:
     return out
 
 
-def _check_dynamics(params: VehicleParams, model: ModelClass, where: str) -> None:
+def check_dynamics(params: VehicleParams, model: ModelClass, where: str) -> None:
     """The model builds its dynamics from the data, with finite derivatives at rest and at
     1 m/s with every joint at its upper command limit, and its inertia (rigid body and added
     mass) is positive definite: at rest, a unit external load τ_i accelerates the vehicle by
@@ -201,7 +201,7 @@ def parse_vehicle(data: Any, where: str) -> VehicleParams:
     data_sections = _data(f, model)
     params = VehicleParams(f.string('name'), model.name, _rigid_body(f.sub('rigid_body')), actuators,
                            parse_vehicle_sensors(f.sub('sensors', {})), data_sections)
-    _check_dynamics(params, model, where)
+    check_dynamics(params, model, where)
     return params
 
 

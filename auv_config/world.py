@@ -9,7 +9,7 @@ from auv_dynamics.world import WorldConfig
 def world_config(scenario: Scenario) -> WorldConfig:
     """The WorldConfig of a scenario."""
     return WorldConfig(
-        vehicle=scenario.vehicle,
+        vehicle=scenario.plant_vehicle if scenario.plant_vehicle is not None else scenario.vehicle,
         dt=scenario.timing.dt,
         control_period=scenario.timing.control_period,
         initial=scenario.initial,

@@ -49,6 +49,9 @@ class SaturationRateLimiter:
     def __post_init__(self) -> None:
         self.stats = [SaturationStats() for _ in self.limits]
         self._last = [max(lim.low, min(lim.high, x)) for x, lim in zip(self.initial, self.limits, strict=True)]
+        #: per joint: its amplitude and rate windows and its statistics
+        self._joints = [(lim.low, lim.high, lim.rate_low, lim.rate_high, st)
+                        for lim, st in zip(self.limits, self.stats, strict=True)]
 
     @property
     def output(self) -> tuple[float, ...]:
@@ -75,11 +78,14 @@ class SaturationRateLimiter:
         if len(command) != len(self.limits) or not all(map(math.isfinite, command)):
             self.rejected += 1
             return self.output
-        for i, (c, lim, st) in enumerate(zip(command, self.limits, self.stats, strict=True)):
-            y = max(lim.low, min(lim.high, c))
+        last = self._last
+        for i, (c, (low, high, rate_low, rate_high, st)) in enumerate(zip(command, self._joints, strict=True)):
+            y = c if c < high else high     # max(low, min(high, c)), without the calls
+            if not y > low:
+                y = low
             amp_sat = y != c
-            prev = self._last[i]
-            up, down = lim.rate_high * dt, lim.rate_low * dt
+            prev = last[i]
+            up, down = rate_high * dt, rate_low * dt
             rate_sat = True
             if y - prev > up:
                 y = prev + up
@@ -87,10 +93,10 @@ class SaturationRateLimiter:
                 y = prev + down
             else:
                 rate_sat = False
-            self._last[i] = y
+            last[i] = y
             st.total_time += dt
             if amp_sat:
                 st.amplitude_time += dt
             if rate_sat:
                 st.rate_time += dt
-        return self.output
+        return tuple(last)

@@ -6,18 +6,25 @@ load, per integration step at the step's midpoint.
 
     τ_e(t) = c + a sin(2π t / T + φ) ,  c, a ∈ ℝ⁶ = [X Y Z K M N] ,
     τ_body = [Rᵀ f ; Rᵀ m]  for ``frame = ned`` (R the body-to-NED rotation), τ_e itself for ``body``.
+
+Evaluated by a compiled kernel (``auv_dynamics.jit``) on the flat array ``Disturbance.array``.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
+from auv_dynamics.jit import njit
 from auv_dynamics.kinematics import Matrix3
 
 #: the frames a disturbance can be given in
 FRAMES = ('body', 'ned')
+#: layout of ``Disturbance.array``: c (6), a (6), then 2π/T, φ and 1 for a load given in NED (0: body)
+CONSTANT, AMPLITUDE, OMEGA, PHASE, IN_NED = 0, 6, 12, 13, 14
+Load6 = tuple[float, float, float, float, float, float]
 
 
 @dataclass(frozen=True)
@@ -39,27 +46,38 @@ class DisturbanceParams:
             raise ValueError(f'the disturbance frame must be one of {FRAMES}, got {self.frame!r}')
 
 
+@njit
+def disturbance_at(t: float, params: np.ndarray) -> Load6:
+    """τ_e(t) = c + a sin(2π t / T + φ) in the frame it is given in (``Disturbance.array``)."""
+    s = math.sin(params[OMEGA] * t + params[PHASE])
+    c, a = params[CONSTANT:AMPLITUDE], params[AMPLITUDE:OMEGA]
+    return c[0] + a[0] * s, c[1] + a[1] * s, c[2] + a[2] * s, c[3] + a[3] * s, c[4] + a[4] * s, c[5] + a[5] * s
+
+
+@njit
+def disturbance_body(t: float, rot: Matrix3, params: np.ndarray) -> Load6:
+    """τ_e(t) in the body frame (rot: body to NED): [Rᵀ f; Rᵀ m] for a load given in NED."""
+    x, y, z, k, m, n = disturbance_at(t, params)
+    if params[IN_NED] == 0.0:
+        return x, y, z, k, m, n
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot
+    return (r00 * x + r10 * y + r20 * z, r01 * x + r11 * y + r21 * z, r02 * x + r12 * y + r22 * z,
+            r00 * k + r10 * m + r20 * n, r01 * k + r11 * m + r21 * n, r02 * k + r12 * m + r22 * n)
+
+
 class Disturbance:
     """τ_e of ``params`` in the body frame at time t and attitude ``rot``."""
 
     def __init__(self, params: DisturbanceParams) -> None:
         self.params = params
-        self._omega = 2.0 * math.pi / params.period
+        #: the disturbance as the kernels read it (layout: ``CONSTANT`` …)
+        self.array = np.array([*params.constant, *params.amplitude, 2.0 * math.pi / params.period, params.phase,
+                               1.0 if params.frame == 'ned' else 0.0])
 
     def at(self, t: float) -> list[float]:
         """τ_e(t) in the frame it is given in."""
-        p = self.params
-        s = math.sin(self._omega * t + p.phase)
-        return [c + a * s for c, a in zip(p.constant, p.amplitude, strict=True)]
+        return list(disturbance_at(float(t), self.array))
 
     def body(self, t: float, rot: Matrix3) -> list[float]:
         """τ_e(t) in the body frame (rot: body to NED)."""
-        tau = self.at(t)
-        if self.params.frame == 'body':
-            return tau
-        return [*_transposed(rot, tau[:3]), *_transposed(rot, tau[3:])]
-
-
-def _transposed(rot: Matrix3, v: Sequence[float]) -> list[float]:
-    """Rᵀ v."""
-    return [rot[0][i] * v[0] + rot[1][i] * v[1] + rot[2][i] * v[2] for i in range(3)]
+        return list(disturbance_body(float(t), tuple(tuple(float(v) for v in row) for row in rot), self.array))

@@ -3,12 +3,15 @@
 Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control* (2nd ed., 2021):
 rotation matrix R(Θ) eq. (2.18), Euler-rate matrix T(Θ) eq. (2.41), and the 6-DOF
 kinematic equation η̇ = J(η) ν eq. (2.53). Written with scalar ``math`` calls: for
-3-vectors numpy's per-call overhead is larger than the arithmetic.
+3-vectors numpy's per-call overhead is larger than the arithmetic; ``compiled_rotation_matrix``
+is the same function compiled (``auv_dynamics.jit``), for the plant's kernels.
 """
 
 from __future__ import annotations
 
 import math
+
+from auv_dynamics.jit import njit
 
 Vector3 = tuple[float, float, float]
 Matrix3 = tuple[Vector3, Vector3, Vector3]
@@ -25,3 +28,5 @@ def rotation_matrix(phi: float, theta: float, psi: float) -> Matrix3:
         (-sth, cth * sphi, cth * cphi),
     )
 
+
+compiled_rotation_matrix = njit(rotation_matrix)

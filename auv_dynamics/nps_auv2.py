@@ -31,22 +31,27 @@ drifting hull's wave-frequency roll and pitch do not swim it (X_pp p² alone is 
 at a 4° roll in a beam sea) — under way (every scenario flies at 1.5 m/s or more) they are
 untouched. The bow-plane pair is one joint (δ_bp = δ_bs = δ_b).
 
-The right-hand side is plain scalar Python with every constant folded at construction
-(``auv_dynamics.dynamics``): the rigid-body, inertia-product and hydrodynamic terms that
-multiply the same velocity product are merged into one coefficient, and every term that
-involves only the actuator positions is folded once per integration step in ``forcing``.
+The right-hand side is a compiled kernel (``auv_dynamics.jit``, ``auv_dynamics.dynamics.Kernel``)
+reading one flat float64 array of coefficients built at construction (``coefficients``; the
+layout is the index constants below): the rigid-body, inertia-product and hydrodynamic terms that
+multiply the same velocity product are merged into one coefficient, and every term that involves
+only the actuator positions is folded once per integration step in ``forcing``. ``advance`` is
+the plant's whole RK4 step loop for this model in one compiled call.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 
 import numpy as np
 
+from auv_dynamics.actuators import clip_command, servo_step
 from auv_dynamics.design import DivingDerivatives, YawDerivatives
-from auv_dynamics.dynamics import Dynamics, Forcing
+from auv_dynamics.dynamics import Dynamics, Forcing, Kernel
+from auv_dynamics.environment import Environment, water_and_load
+from auv_dynamics.jit import njit
 from auv_dynamics.vehicle import VehicleParams
+from auv_dynamics.wave_loads import BROACH_WETTED
 from auv_msgs_py.joints import ActuatorKind, Quantity
 
 #: Non-dimensional derivatives the model needs from the vehicle data's ``hydrodynamics``.
@@ -75,8 +80,28 @@ REQUIRED_DATA: dict[str, tuple[str, ...]] = {
 }
 
 _EPS_U_MIN = 0.1  # m/s, floor on |u| inside the thrust-loading factor ε
-#: m/s through the water below which the rotating-arm derivatives fade out (see ``make_dynamics``)
+#: m/s through the water below which the rotating-arm derivatives fade out (see the module docstring)
 U_ROTARY = 0.5
+
+# The layout of the coefficient array (``coefficients``). Each force is Σ coefficient × velocity
+# product (Healey & Lienard eqs. (1a)-(1f)), with the rigid-body Coriolis terms of Fossen eq.
+# (3.59) merged into the same coefficients; X_VR multiplies v_r r, and so on (u_r, v_r, w_r
+# relative to the water; p, q, r absolute). Then the hydrodynamic share of the rotating-arm terms
+# (R*, faded at low speed), the control-surface coefficients (folded with δ once per step), the
+# propulsion and cross-flow constants, the restoring moments, M⁻¹ (row-major, 36 values from
+# M_INV) and the cross-flow stations (position, weight pairs from CROSS_FLOW_NODES to the end).
+(X_VR, X_WQ, X_VV, X_WW, X_VP, X_QQ, X_RR, X_PQ, X_PR, X_PP, X_PROP,
+ Y_UR, Y_WP, Y_UV, Y_VW, Y_UP, Y_VQ, Y_WR, Y_PQ, Y_QR, Y_PP, Y_RR,
+ Z_UQ, Z_VP, Z_UW, Z_VV, Z_VR, Z_PP, Z_QQ, Z_PR, Z_QR, Z_RR, Z_QN, Z_WN,
+ K_UV, K_VW, K_UP, K_VQ, K_UR, K_WP, K_WR, K_UQ, K_VP, K_PQ, K_QR, K_PR, K_RR, K_QQ, K_PN, K_PROP,
+ M_UW, M_VV, M_VP, M_UQ, M_VR, M_WQ, M_PP, M_RR, M_PR, M_QR, M_PQ, M_QN, M_WN,
+ N_UV, N_VW, N_UP, N_VQ, N_UR, N_WP, N_WR, N_WQ, N_VR, N_PQ, N_QR, N_PP, N_QQ, N_PR, N_PROP,
+ RX_QQ, RX_RR, RX_PR, RX_PP, RY_PQ, RY_QR, RZ_PP, RZ_PR, RZ_RR, RK_PQ, RK_QR, RM_PP, RM_RR, RM_PR, RN_PQ, RN_QR,
+ X_RDR, X_QDS, X_QDB, X_VDR, X_WDS, X_WDB, X_DSDS, X_DRDR, X_QDSN, X_WDSN, X_DSDSN,
+ Y_DR, Z_DS, Z_DB, Z_DSN, K_DB, M_DS, M_DB, M_DSN, N_DR,
+ K_ETA, CT_K, EPS_DEN, CF_Y, CF_Z, WB, XGW_XBB, YGW_YBB, ZGW_ZBB, M_INV) = range(124)
+CROSS_FLOW_NODES = M_INV + 36
+
 
 def rigid_body_mass(params: VehicleParams) -> np.ndarray:
     """M_RB about the body origin, Fossen (2021) eq. (3.44)."""
@@ -142,13 +167,9 @@ def diving_derivatives(params: VehicleParams) -> DivingDerivatives:
     )
 
 
-def make_dynamics(params: VehicleParams, cross_flow_stations: int = 3) -> Dynamics:
-    """Build ẋ for ``params``, integrating the cross-flow drag over ``cross_flow_stations``.
-
-    The state is x = [u v w p q r  N E D φ θ ψ] (ν absolute, FRD; η in NED), the actuator
-    positions δ = [δ_r δ_s δ_b n] (rad, rad, rad, rad/s), the water velocity is NED (m/s)
-    and τ_ext is a generalised force on the body (N, N·m).
-    """
+def coefficients(params: VehicleParams, cross_flow_stations: int = 3) -> np.ndarray:
+    """The kernel's coefficient array for ``params`` (layout: the index constants above), the
+    cross-flow drag integrated over ``cross_flow_stations`` Gauss-Legendre stations."""
     rb = params.rigid_body
     h = params.data['hydrodynamics']
     cf = params.data['cross_flow']
@@ -159,218 +180,265 @@ def make_dynamics(params: VehicleParams, cross_flow_stations: int = 3) -> Dynami
     ixx, iyy, izz, ixy, iyz, ixz = rb.inertia
     W, B = rb.weight, rb.buoyancy
     r2, r3, r4, r5 = (0.5 * rho * L**k for k in (2, 3, 4, 5))
-    minv = np.linalg.inv(mass_matrix(params))
-    (m00, m01, m02, m03, m04, m05), (m10, m11, m12, m13, m14, m15), \
-        (m20, m21, m22, m23, m24, m25), (m30, m31, m32, m33, m34, m35), \
-        (m40, m41, m42, m43, m44, m45), (m50, m51, m52, m53, m54, m55) = minv.tolist()
+    nodes, node_weights = np.polynomial.legendre.leggauss(cross_flow_stations)
+    stations = np.column_stack([nodes * L / 2.0, node_weights * L / 2.0]).ravel()
+    a = np.full(CROSS_FLOW_NODES + stations.size, np.nan)
 
     def c(key: str, scale: float) -> float:
         return scale * h[key]
 
-    # Each force is Σ coefficient × velocity product (Healey & Lienard eqs. (1a)-(1f)), with
-    # the rigid-body Coriolis terms of Fossen eq. (3.59) merged into the same coefficients.
-    # Products: uv = u_r v_r, ... (u_r, v_r, w_r relative to the water; p, q, r absolute).
     # X
-    x_vr, x_wq = c('Xvr', r3) + m, c('Xwq', r3) - m
-    x_vv, x_ww, x_vp = c('Xvv', r2), c('Xww', r2), c('Xvp', r3)
-    x_qq, x_rr = c('Xqq', r4) + m * xg, c('Xrr', r4) + m * xg
-    x_pq, x_pr, x_pp = -m * yg, c('Xpr', r4) - m * zg, c('Xpp', r4)
-    x_prop = r2 * pr['cd0']
+    a[X_VR], a[X_WQ] = c('Xvr', r3) + m, c('Xwq', r3) - m
+    a[X_VV], a[X_WW], a[X_VP] = c('Xvv', r2), c('Xww', r2), c('Xvp', r3)
+    a[X_QQ], a[X_RR] = c('Xqq', r4) + m * xg, c('Xrr', r4) + m * xg
+    a[X_PQ], a[X_PR], a[X_PP] = -m * yg, c('Xpr', r4) - m * zg, c('Xpp', r4)
+    a[X_PROP] = r2 * pr['cd0']
     # Y
-    y_ur, y_wp = c('Yr', r3) - m, c('Ywp', r3) + m
-    y_uv, y_vw, y_up, y_vq, y_wr = c('Yv', r2), c('Yvw', r2), c('Yp', r3), c('Yvq', r3), c('Ywr', r3)
-    y_pq, y_qr = c('Ypq', r4) - m * xg, c('Yqr', r4) - m * zg
-    y_pp = y_rr = m * yg
+    a[Y_UR], a[Y_WP] = c('Yr', r3) - m, c('Ywp', r3) + m
+    a[Y_UV], a[Y_VW], a[Y_UP], a[Y_VQ], a[Y_WR] = c('Yv', r2), c('Yvw', r2), c('Yp', r3), c('Yvq', r3), c('Ywr', r3)
+    a[Y_PQ], a[Y_QR] = c('Ypq', r4) - m * xg, c('Yqr', r4) - m * zg
+    a[Y_PP] = a[Y_RR] = m * yg
     # Z
-    z_uq, z_vp = c('Zq', r3) + m, c('Zvp', r3) - m
-    z_uw, z_vv, z_vr = c('Zw', r2), c('Zvv', r2), c('Zvr', r3)
-    z_pp, z_qq = c('Zpp', r4) + m * zg, m * zg
-    z_pr, z_qr, z_rr = c('Zpr', r4) - m * xg, -m * yg, c('Zrr', r4)
-    z_qn, z_wn = c('Zqn', r3), c('Zwn', r2)
+    a[Z_UQ], a[Z_VP] = c('Zq', r3) + m, c('Zvp', r3) - m
+    a[Z_UW], a[Z_VV], a[Z_VR] = c('Zw', r2), c('Zvv', r2), c('Zvr', r3)
+    a[Z_PP], a[Z_QQ] = c('Zpp', r4) + m * zg, m * zg
+    a[Z_PR], a[Z_QR], a[Z_RR] = c('Zpr', r4) - m * xg, -m * yg, c('Zrr', r4)
+    a[Z_QN], a[Z_WN] = c('Zqn', r3), c('Zwn', r2)
     # K (inertia products from Fossen eq. (3.59))
-    k_uv, k_vw, k_up, k_vq = c('Kv', r3), c('Kvw', r3), c('Kp', r4), c('Kvq', r4)
-    k_ur, k_wp, k_wr = c('Kr', r4) + m * zg, c('Kwp', r4) - m * zg, c('Kwr', r4)
-    k_uq, k_vp = m * yg, -m * yg
-    k_pq, k_qr = c('Kpq', r5) + ixz, c('Kqr', r5) + iyy - izz
-    k_pr, k_rr, k_qq = -ixy, -iyz, iyz
-    k_pn, k_prop = c('Kpn', r4), c('Kprop', r3)
+    a[K_UV], a[K_VW], a[K_UP], a[K_VQ] = c('Kv', r3), c('Kvw', r3), c('Kp', r4), c('Kvq', r4)
+    a[K_UR], a[K_WP], a[K_WR] = c('Kr', r4) + m * zg, c('Kwp', r4) - m * zg, c('Kwr', r4)
+    a[K_UQ], a[K_VP] = m * yg, -m * yg
+    a[K_PQ], a[K_QR] = c('Kpq', r5) + ixz, c('Kqr', r5) + iyy - izz
+    a[K_PR], a[K_RR], a[K_QQ] = -ixy, -iyz, iyz
+    a[K_PN], a[K_PROP] = c('Kpn', r4), c('Kprop', r3)
     # M
-    mm_uw, mm_vv, mm_vp = c('Muw', r3), c('Mvv', r3), c('Mvp', r4) + m * xg
-    mm_uq, mm_vr, mm_wq = c('Muq', r4) - m * xg, c('Mvr', r4) + m * zg, -m * zg
-    mm_pp, mm_rr = c('Mpp', r5) - ixz, c('Mrr', r5) + ixz
-    mm_pr, mm_qr, mm_pq = c('Mpr', r5) + izz - ixx, ixy, -iyz
-    mm_qn, mm_wn = c('Mqn', r4), c('Mwn', r3)
+    a[M_UW], a[M_VV], a[M_VP] = c('Muw', r3), c('Mvv', r3), c('Mvp', r4) + m * xg
+    a[M_UQ], a[M_VR], a[M_WQ] = c('Muq', r4) - m * xg, c('Mvr', r4) + m * zg, -m * zg
+    a[M_PP], a[M_RR] = c('Mpp', r5) - ixz, c('Mrr', r5) + ixz
+    a[M_PR], a[M_QR], a[M_PQ] = c('Mpr', r5) + izz - ixx, ixy, -iyz
+    a[M_QN], a[M_WN] = c('Mqn', r4), c('Mwn', r3)
     # N
-    n_uv, n_vw, n_up, n_vq = c('Nv', r3), c('Nvw', r3), c('Np', r4), c('Nvq', r4)
-    n_ur, n_wp, n_wr = c('Nr', r4) - m * xg, c('Nwp', r4) + m * xg, c('Nwr', r4)
-    n_wq, n_vr = m * yg, -m * yg
-    n_pq, n_qr = c('Npq', r5) + ixx - iyy, c('Nqr', r5) - ixz
-    n_pp, n_qq, n_pr = ixy, -ixy, iyz
-    n_prop = r3 * h['Nprop']
+    a[N_UV], a[N_VW], a[N_UP], a[N_VQ] = c('Nv', r3), c('Nvw', r3), c('Np', r4), c('Nvq', r4)
+    a[N_UR], a[N_WP], a[N_WR] = c('Nr', r4) - m * xg, c('Nwp', r4) + m * xg, c('Nwr', r4)
+    a[N_WQ], a[N_VR] = m * yg, -m * yg
+    a[N_PQ], a[N_QR] = c('Npq', r5) + ixx - iyy, c('Nqr', r5) - ixz
+    a[N_PP], a[N_QQ], a[N_PR] = ixy, -ixy, iyz
+    a[N_PROP] = r3 * h['Nprop']
     # The hydrodynamic share of the rotating-arm terms (products of two rates), faded at low speed
-    rx_qq, rx_rr, rx_pr, rx_pp = c('Xqq', r4), c('Xrr', r4), c('Xpr', r4), c('Xpp', r4)
-    ry_pq, ry_qr = c('Ypq', r4), c('Yqr', r4)
-    rz_pp, rz_pr, rz_rr = c('Zpp', r4), c('Zpr', r4), c('Zrr', r4)
-    rk_pq, rk_qr = c('Kpq', r5), c('Kqr', r5)
-    rm_pp, rm_rr, rm_pr = c('Mpp', r5), c('Mrr', r5), c('Mpr', r5)
-    rn_pq, rn_qr = c('Npq', r5), c('Nqr', r5)
+    a[RX_QQ], a[RX_RR], a[RX_PR], a[RX_PP] = c('Xqq', r4), c('Xrr', r4), c('Xpr', r4), c('Xpp', r4)
+    a[RY_PQ], a[RY_QR] = c('Ypq', r4), c('Yqr', r4)
+    a[RZ_PP], a[RZ_PR], a[RZ_RR] = c('Zpp', r4), c('Zpr', r4), c('Zrr', r4)
+    a[RK_PQ], a[RK_QR] = c('Kpq', r5), c('Kqr', r5)
+    a[RM_PP], a[RM_RR], a[RM_PR] = c('Mpp', r5), c('Mrr', r5), c('Mpr', r5)
+    a[RN_PQ], a[RN_QR] = c('Npq', r5), c('Nqr', r5)
     # Control-surface coefficients, folded with δ once per step in ``forcing``
-    x_rdr, x_qds, x_qdb = c('Xrdr', r3), c('Xqds', r3), 2.0 * c('Xqdb2', r3)
-    x_vdr, x_wds, x_wdb = c('Xvdr', r2), c('Xwds', r2), 2.0 * c('Xwdb2', r2)
-    x_dsds, x_drdr = c('Xdsds', r2), c('Xdrdr', r2)
-    x_qdsn, x_wdsn, x_dsdsn = c('Xqdsn', r3), c('Xwdsn', r2), c('Xdsdsn', r2)
-    y_dr = c('Ydr', r2)
-    z_ds, z_db, z_dsn = c('Zds', r2), 2.0 * c('Zdb2', r2), c('Zdsn', r2)
-    k_db = 2.0 * c('Kdb2', r3)
-    mm_ds, mm_db, mm_dsn = c('Mds', r3), 2.0 * c('Mdb2', r3), c('Mdsn', r3)
-    n_dr = c('Ndr', r3)
+    a[X_RDR], a[X_QDS], a[X_QDB] = c('Xrdr', r3), c('Xqds', r3), 2.0 * c('Xqdb2', r3)
+    a[X_VDR], a[X_WDS], a[X_WDB] = c('Xvdr', r2), c('Xwds', r2), 2.0 * c('Xwdb2', r2)
+    a[X_DSDS], a[X_DRDR] = c('Xdsds', r2), c('Xdrdr', r2)
+    a[X_QDSN], a[X_WDSN], a[X_DSDSN] = c('Xqdsn', r3), c('Xwdsn', r2), c('Xdsdsn', r2)
+    a[Y_DR] = c('Ydr', r2)
+    a[Z_DS], a[Z_DB], a[Z_DSN] = c('Zds', r2), 2.0 * c('Zdb2', r2), c('Zdsn', r2)
+    a[K_DB] = 2.0 * c('Kdb2', r3)
+    a[M_DS], a[M_DB], a[M_DSN] = c('Mds', r3), 2.0 * c('Mdb2', r3), c('Mdsn', r3)
+    a[N_DR] = c('Ndr', r3)
     # Propulsion (Healey & Lienard 1993, eq. (3))
-    k_eta = pr['k_eta']
-    ct_k = pr['ct_scale'] * L * L / 2.0
-    eps_den = math.sqrt(ct_k + 1.0) - 1.0
+    a[K_ETA] = pr['k_eta']
+    a[CT_K] = pr['ct_scale'] * L * L / 2.0
+    a[EPS_DEN] = math.sqrt(a[CT_K] + 1.0) - 1.0
     # Cross-flow drag stations and weights (Healey & Lienard eq. (2))
-    cf_y = 0.5 * rho * cf['cdy'] * cf['section_height']
-    cf_z = 0.5 * rho * cf['cdz'] * cf['section_width']
-    nodes, node_weights = np.polynomial.legendre.leggauss(cross_flow_stations)
-    cf_nodes = tuple((s * L / 2.0, w * L / 2.0) for s, w in zip(nodes.tolist(), node_weights.tolist(), strict=True))
+    a[CF_Y] = 0.5 * rho * cf['cdy'] * cf['section_height']
+    a[CF_Z] = 0.5 * rho * cf['cdz'] * cf['section_width']
+    a[CROSS_FLOW_NODES:] = stations
     # Restoring (Fossen eq. (4.6))
-    wb = W - B
-    xgw_xbb, ygw_ybb, zgw_zbb = xg * W - xb * B, yg * W - yb * B, zg * W - zb * B
-    cos, sin, tan, sqrt, copysign = math.cos, math.sin, math.tan, math.sqrt, math.copysign
+    a[WB] = W - B
+    a[XGW_XBB], a[YGW_YBB], a[ZGW_ZBB] = xg * W - xb * B, yg * W - yb * B, zg * W - zb * B
+    a[M_INV:CROSS_FLOW_NODES] = np.linalg.inv(mass_matrix(params)).ravel()
+    assert not np.isnan(a).any()   # every slot of the layout filled
+    return a
 
-    def forcing(delta: Sequence[float], current_ned: Sequence[float], tau_ext: Sequence[float]) -> Forcing:
-        dr, ds, db, n = delta
-        kn = k_eta * n
-        return (
-            *current_ned, *tau_ext, kn, copysign(1.0, n),
-            # X: u r, u q, u v, u w, u², then the ε terms u q, u w, u²; thrust
-            x_rdr * dr, x_qds * ds + x_qdb * db, x_vdr * dr, x_wds * ds + x_wdb * db,
-            x_dsds * ds * ds + x_drdr * dr * dr,
-            x_qdsn * ds, x_wdsn * ds, x_dsdsn * ds * ds, x_prop * kn * abs(kn),
-            y_dr * dr,                                   # Y: u²
-            z_ds * ds + z_db * db, z_dsn * ds,           # Z: u², ε u²
-            k_prop + k_db * db,                          # K: u²
-            mm_ds * ds + mm_db * db, mm_dsn * ds,        # M: u², ε u²
-            n_prop + n_dr * dr,                          # N: u²
-        )
 
-    def rhs(x: Sequence[float], f: Forcing) -> tuple[float, ...]:
-        u, v, w, p, q, r, _, _, _, phi, theta, psi = x
-        (cn, ce, cd, t0, t1, t2, t3, t4, t5, kn, sign_n,
-         xa_ur, xa_uq, xa_uv, xa_uw, xa_uu, xe_uq, xe_uw, xe_uu, x_thrust,
-         ya_uu, za_uu, ze_uu, ka_uu, ma_uu, me_uu, na_uu) = f
-        cphi, sphi = cos(phi), sin(phi)
-        cth, sth = cos(theta), sin(theta)
-        cpsi, spsi = cos(psi), sin(psi)
-        # R_b^n (Fossen eq. (2.18)); body current ν_c = Rᵀ v_c^n
-        r00, r01, r02 = cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth
-        r10, r11, r12 = spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi
-        r20, r21, r22 = -sth, cth * sphi, cth * cphi
-        uc = r00 * cn + r10 * ce + r20 * cd
-        vc = r01 * cn + r11 * ce + r21 * cd
-        wc = r02 * cn + r12 * ce + r22 * cd
-        ur, vr, wr = u - uc, v - vc, w - wc
+@njit
+def forcing(delta: np.ndarray, env: Environment, c: np.ndarray) -> Forcing:
+    """The terms held over one integration step: the environment (water velocity, τ_ext) and
+    everything that involves only the actuator positions δ = [δ_r δ_s δ_b n]."""
+    dr, ds, db, n = delta[0], delta[1], delta[2], delta[3]
+    kn = c[K_ETA] * n
+    return (
+        env[0], env[1], env[2], env[3], env[4], env[5], env[6], env[7], env[8], kn, math.copysign(1.0, n),
+        # X: u r, u q, u v, u w, u², then the ε terms u q, u w, u²; thrust
+        c[X_RDR] * dr, c[X_QDS] * ds + c[X_QDB] * db, c[X_VDR] * dr, c[X_WDS] * ds + c[X_WDB] * db,
+        c[X_DSDS] * ds * ds + c[X_DRDR] * dr * dr,
+        c[X_QDSN] * ds, c[X_WDSN] * ds, c[X_DSDSN] * ds * ds, c[X_PROP] * kn * abs(kn),
+        c[Y_DR] * dr,                                    # Y: u²
+        c[Z_DS] * ds + c[Z_DB] * db, c[Z_DSN] * ds,      # Z: u², ε u²
+        c[K_PROP] + c[K_DB] * db,                        # K: u²
+        c[M_DS] * ds + c[M_DB] * db, c[M_DSN] * ds,      # M: u², ε u²
+        c[N_PROP] + c[N_DR] * dr,                        # N: u²
+    )
 
-        # Thrust-loading factor ε (Healey & Lienard eq. (3))
-        u_eps = ur if abs(ur) > _EPS_U_MIN else copysign(_EPS_U_MIN, ur)
-        eta = kn / u_eps
-        eps = -1.0 + sign_n * copysign(1.0, u_eps) * (sqrt(ct_k * eta * eta + 1.0) - 1.0) / eps_den
 
-        # Cross-flow drag integrals
-        cy = cz = cm = cnn = 0.0
-        for xs, ws in cf_nodes:
-            vl = vr + xs * r
-            wl = wr - xs * q
-            ucf = sqrt(vl * vl + wl * wl)
-            if ucf > 1e-9:
-                drag = (cf_y * vl * vl + cf_z * wl * wl) * ws / ucf
-                cy -= drag * vl
-                cz -= drag * wl
-                cm += drag * wl * xs
-                cnn -= drag * vl * xs
+@njit
+def rhs(x: np.ndarray, f: Forcing, c: np.ndarray, out: np.ndarray) -> None:
+    """ẋ at state x = [u v w p q r N E D φ θ ψ] (ν absolute, FRD; η in NED) under the step's
+    ``forcing`` f, written to ``out``."""
+    u, v, w, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
+    phi, theta, psi = x[9], x[10], x[11]
+    (cn, ce, cd, t0, t1, t2, t3, t4, t5, kn, sign_n,
+     xa_ur, xa_uq, xa_uv, xa_uw, xa_uu, xe_uq, xe_uw, xe_uu, x_thrust,
+     ya_uu, za_uu, ze_uu, ka_uu, ma_uu, me_uu, na_uu) = f
+    cos, sin, sqrt, copysign = math.cos, math.sin, math.sqrt, math.copysign
+    cphi, sphi = cos(phi), sin(phi)
+    cth, sth = cos(theta), sin(theta)
+    cpsi, spsi = cos(psi), sin(psi)
+    # R_b^n (Fossen eq. (2.18)); body current ν_c = Rᵀ v_c^n
+    r00, r01, r02 = cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth
+    r10, r11, r12 = spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi
+    r20, r21, r22 = -sth, cth * sphi, cth * cphi
+    uc = r00 * cn + r10 * ce + r20 * cd
+    vc = r01 * cn + r11 * ce + r21 * cd
+    wc = r02 * cn + r12 * ce + r22 * cd
+    ur, vr, wr = u - uc, v - vc, w - wc
 
-        # one assignment each: a 6-name tuple assignment builds and unpacks a tuple
-        uu = ur * ur
-        uv = ur * vr
-        uw = ur * wr
-        up = ur * p
-        uq = ur * q
-        ur_ = ur * r
-        vv = vr * vr
-        ww = wr * wr
-        vw = vr * wr
-        vp = vr * p
-        vq = vr * q
-        vr_ = vr * r
-        wp = wr * p
-        wq = wr * q
-        wr_ = wr * r
-        pp = p * p
-        qq = q * q
-        rr = r * r
-        pq = p * q
-        pr_ = p * r
-        qr = q * r
-        restore_y, restore_z = wb * cth * sphi, wb * cth * cphi
-        fx = (
-            x_vr * vr_ + x_wq * wq + x_vv * vv + x_ww * ww + x_vp * vp
-            + x_qq * qq + x_rr * rr + x_pq * pq + x_pr * pr_ + x_pp * pp
-            + xa_ur * ur_ + xa_uq * uq + xa_uv * uv + xa_uw * uw + xa_uu * uu
-            + (xe_uq * uq + xe_uw * uw + xe_uu * uu) * eps
-            + x_thrust - x_prop * ur * abs(ur) - wb * sth + t0
-        )
-        fy = (
-            y_ur * ur_ + y_wp * wp + y_uv * uv + y_vw * vw + y_up * up + y_vq * vq + y_wr * wr_
-            + y_pq * pq + y_qr * qr + y_pp * pp + y_rr * rr
-            + ya_uu * uu + cy + restore_y + t1
-        )
-        fz = (
-            z_uq * uq + z_vp * vp + z_uw * uw + z_vv * vv + z_vr * vr_
-            + z_pp * pp + z_qq * qq + z_pr * pr_ + z_qr * qr + z_rr * rr
-            + za_uu * uu + (z_qn * uq + z_wn * uw + ze_uu * uu) * eps
-            + cz + restore_z + t2
-        )
-        fk = (
-            k_uv * uv + k_vw * vw + k_up * up + k_vq * vq + k_ur * ur_ + k_wp * wp + k_wr * wr_
-            + k_uq * uq + k_vp * vp + k_pq * pq + k_qr * qr + k_pr * pr_ + k_rr * rr + k_qq * qq
-            + k_pn * up * eps + ka_uu * uu
-            + ygw_ybb * cth * cphi - zgw_zbb * cth * sphi + t3
-        )
-        fm = (
-            mm_uw * uw + mm_vv * vv + mm_vp * vp + mm_uq * uq + mm_vr * vr_ + mm_wq * wq
-            + mm_pp * pp + mm_rr * rr + mm_pr * pr_ + mm_qr * qr + mm_pq * pq
-            + (mm_qn * uq + mm_wn * uw + me_uu * uu) * eps + ma_uu * uu
-            + cm - zgw_zbb * sth - xgw_xbb * cth * cphi + t4
-        )
-        fn = (
-            n_uv * uv + n_vw * vw + n_up * up + n_vq * vq + n_ur * ur_ + n_wp * wp + n_wr * wr_
-            + n_wq * wq + n_vr * vr_ + n_pq * pq + n_qr * qr + n_pp * pp + n_qq * qq + n_pr * pr_
-            + na_uu * uu + cnn + xgw_xbb * cth * sphi + ygw_ybb * sth + t5
-        )
-        if abs(ur) < U_ROTARY:
-            lost = 1.0 - (ur / U_ROTARY) ** 2
-            fx -= lost * (rx_qq * qq + rx_rr * rr + rx_pr * pr_ + rx_pp * pp)
-            fy -= lost * (ry_pq * pq + ry_qr * qr)
-            fz -= lost * (rz_pp * pp + rz_pr * pr_ + rz_rr * rr)
-            fk -= lost * (rk_pq * pq + rk_qr * qr)
-            fm -= lost * (rm_pp * pp + rm_rr * rr + rm_pr * pr_)
-            fn -= lost * (rn_pq * pq + rn_qr * qr)
-        # ν̇ = M⁻¹ f - ω × ν_c
-        tq = tan(theta)
-        return (
-            m00 * fx + m01 * fy + m02 * fz + m03 * fk + m04 * fm + m05 * fn - (q * wc - r * vc),
-            m10 * fx + m11 * fy + m12 * fz + m13 * fk + m14 * fm + m15 * fn - (r * uc - p * wc),
-            m20 * fx + m21 * fy + m22 * fz + m23 * fk + m24 * fm + m25 * fn - (p * vc - q * uc),
-            m30 * fx + m31 * fy + m32 * fz + m33 * fk + m34 * fm + m35 * fn,
-            m40 * fx + m41 * fy + m42 * fz + m43 * fk + m44 * fm + m45 * fn,
-            m50 * fx + m51 * fy + m52 * fz + m53 * fk + m54 * fm + m55 * fn,
-            # η̇ = J(η) ν (Fossen eqs. (2.18), (2.41))
-            r00 * u + r01 * v + r02 * w,
-            r10 * u + r11 * v + r12 * w,
-            r20 * u + r21 * v + r22 * w,
-            p + (q * sphi + r * cphi) * tq,
-            q * cphi - r * sphi,
-            (q * sphi + r * cphi) / cth,
-        )
+    # Thrust-loading factor ε (Healey & Lienard eq. (3))
+    u_eps = ur if abs(ur) > _EPS_U_MIN else copysign(_EPS_U_MIN, ur)
+    eta = kn / u_eps
+    eps = -1.0 + sign_n * copysign(1.0, u_eps) * (sqrt(c[CT_K] * eta * eta + 1.0) - 1.0) / c[EPS_DEN]
 
-    return Dynamics(forcing, rhs)
+    # Cross-flow drag integrals
+    cf_y, cf_z = c[CF_Y], c[CF_Z]
+    cy = cz = cm = cnn = 0.0
+    for j in range(CROSS_FLOW_NODES, len(c), 2):
+        xs, ws = c[j], c[j + 1]
+        vl = vr + xs * r
+        wl = wr - xs * q
+        ucf = sqrt(vl * vl + wl * wl)
+        if ucf > 1e-9:
+            drag = (cf_y * vl * vl + cf_z * wl * wl) * ws / ucf
+            cy -= drag * vl
+            cz -= drag * wl
+            cm += drag * wl * xs
+            cnn -= drag * vl * xs
+
+    uu, uv, uw, up, uq, ur_ = ur * ur, ur * vr, ur * wr, ur * p, ur * q, ur * r
+    vv, ww, vw, vp, vq, vr_ = vr * vr, wr * wr, vr * wr, vr * p, vr * q, vr * r
+    wp, wq, wr_ = wr * p, wr * q, wr * r
+    pp, qq, rr, pq, pr_, qr = p * p, q * q, r * r, p * q, p * r, q * r
+    wb, xgw_xbb, ygw_ybb, zgw_zbb = c[WB], c[XGW_XBB], c[YGW_YBB], c[ZGW_ZBB]
+    restore_y, restore_z = wb * cth * sphi, wb * cth * cphi
+    fx = (
+        c[X_VR] * vr_ + c[X_WQ] * wq + c[X_VV] * vv + c[X_WW] * ww + c[X_VP] * vp
+        + c[X_QQ] * qq + c[X_RR] * rr + c[X_PQ] * pq + c[X_PR] * pr_ + c[X_PP] * pp
+        + xa_ur * ur_ + xa_uq * uq + xa_uv * uv + xa_uw * uw + xa_uu * uu
+        + (xe_uq * uq + xe_uw * uw + xe_uu * uu) * eps
+        + x_thrust - c[X_PROP] * ur * abs(ur) - wb * sth + t0
+    )
+    fy = (
+        c[Y_UR] * ur_ + c[Y_WP] * wp + c[Y_UV] * uv + c[Y_VW] * vw + c[Y_UP] * up + c[Y_VQ] * vq + c[Y_WR] * wr_
+        + c[Y_PQ] * pq + c[Y_QR] * qr + c[Y_PP] * pp + c[Y_RR] * rr
+        + ya_uu * uu + cy + restore_y + t1
+    )
+    fz = (
+        c[Z_UQ] * uq + c[Z_VP] * vp + c[Z_UW] * uw + c[Z_VV] * vv + c[Z_VR] * vr_
+        + c[Z_PP] * pp + c[Z_QQ] * qq + c[Z_PR] * pr_ + c[Z_QR] * qr + c[Z_RR] * rr
+        + za_uu * uu + (c[Z_QN] * uq + c[Z_WN] * uw + ze_uu * uu) * eps
+        + cz + restore_z + t2
+    )
+    fk = (
+        c[K_UV] * uv + c[K_VW] * vw + c[K_UP] * up + c[K_VQ] * vq + c[K_UR] * ur_ + c[K_WP] * wp + c[K_WR] * wr_
+        + c[K_UQ] * uq + c[K_VP] * vp + c[K_PQ] * pq + c[K_QR] * qr + c[K_PR] * pr_ + c[K_RR] * rr + c[K_QQ] * qq
+        + c[K_PN] * up * eps + ka_uu * uu
+        + ygw_ybb * cth * cphi - zgw_zbb * cth * sphi + t3
+    )
+    fm = (
+        c[M_UW] * uw + c[M_VV] * vv + c[M_VP] * vp + c[M_UQ] * uq + c[M_VR] * vr_ + c[M_WQ] * wq
+        + c[M_PP] * pp + c[M_RR] * rr + c[M_PR] * pr_ + c[M_QR] * qr + c[M_PQ] * pq
+        + (c[M_QN] * uq + c[M_WN] * uw + me_uu * uu) * eps + ma_uu * uu
+        + cm - zgw_zbb * sth - xgw_xbb * cth * cphi + t4
+    )
+    fn = (
+        c[N_UV] * uv + c[N_VW] * vw + c[N_UP] * up + c[N_VQ] * vq + c[N_UR] * ur_ + c[N_WP] * wp + c[N_WR] * wr_
+        + c[N_WQ] * wq + c[N_VR] * vr_ + c[N_PQ] * pq + c[N_QR] * qr + c[N_PP] * pp + c[N_QQ] * qq + c[N_PR] * pr_
+        + na_uu * uu + cnn + xgw_xbb * cth * sphi + ygw_ybb * sth + t5
+    )
+    if abs(ur) < U_ROTARY:
+        lost = 1.0 - (ur / U_ROTARY) ** 2
+        fx -= lost * (c[RX_QQ] * qq + c[RX_RR] * rr + c[RX_PR] * pr_ + c[RX_PP] * pp)
+        fy -= lost * (c[RY_PQ] * pq + c[RY_QR] * qr)
+        fz -= lost * (c[RZ_PP] * pp + c[RZ_PR] * pr_ + c[RZ_RR] * rr)
+        fk -= lost * (c[RK_PQ] * pq + c[RK_QR] * qr)
+        fm -= lost * (c[RM_PP] * pp + c[RM_RR] * rr + c[RM_PR] * pr_)
+        fn -= lost * (c[RN_PQ] * pq + c[RN_QR] * qr)
+    # ν̇ = M⁻¹ f - ω × ν_c
+    mi = c[M_INV:CROSS_FLOW_NODES]
+    for i in range(6):
+        k = 6 * i
+        out[i] = mi[k] * fx + mi[k + 1] * fy + mi[k + 2] * fz + mi[k + 3] * fk + mi[k + 4] * fm + mi[k + 5] * fn
+    out[0] -= q * wc - r * vc
+    out[1] -= r * uc - p * wc
+    out[2] -= p * vc - q * uc
+    # η̇ = J(η) ν (Fossen eqs. (2.18), (2.41))
+    tq = math.tan(theta)
+    out[6] = r00 * u + r01 * v + r02 * w
+    out[7] = r10 * u + r11 * v + r12 * w
+    out[8] = r20 * u + r21 * v + r22 * w
+    out[9] = p + (q * sphi + r * cphi) * tq
+    out[10] = q * cphi - r * sphi
+    out[11] = (q * sphi + r * cphi) / cth
+
+
+@njit
+def derivatives(x: np.ndarray, delta: np.ndarray, env: Environment, c: np.ndarray, out: np.ndarray) -> None:
+    """ẋ at state x under actuator positions δ and the environment ``env``, written to ``out``."""
+    rhs(x, forcing(delta, env, c), c, out)
+
+
+@njit
+def advance(x: np.ndarray, rate: np.ndarray, delta: np.ndarray, command: np.ndarray, servos: np.ndarray,
+            c: np.ndarray, current: tuple[float, float, float], components: np.ndarray, hull: np.ndarray,
+            disturbance: np.ndarray, step0: int, h: float, steps: int) -> float:
+    """``Plant.advance`` for this model (``auv_dynamics.dynamics.Kernel``): the command clipped to
+    the hard limits, then classical RK4 with the actuator positions and the environment held
+    over each step — the environment evaluated at the step's midpoint t + h/2, x + (h/2) ẋ with
+    ẋ the last step's final slope ``rate`` — then the servos move; the hull's wetted fraction at
+    the first midpoint is returned, and below ``BROACH_WETTED`` nothing is integrated."""
+    varying = components.shape[1] > 0 or disturbance.size > 0
+    h2, h6 = h / 2.0, h / 6.0
+    target = np.empty(delta.size)
+    clip_command(command, servos, target)
+    k1, k2, k3, stage = np.empty(x.size), np.empty(x.size), np.empty(x.size), np.empty(x.size)
+    env = (current[0], current[1], current[2], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+    wetted = 1.0
+    for i in range(steps):
+        if varying:
+            for j in range(x.size):
+                stage[j] = x[j] + h2 * rate[j]
+            env = water_and_load(stage, (step0 + i) * h + h2, current, components, hull, disturbance)
+            if i == 0:
+                wetted = env[9]
+                if wetted < BROACH_WETTED:
+                    return wetted
+        f = forcing(delta, env, c)
+        rhs(x, f, c, k1)
+        for j in range(x.size):
+            stage[j] = x[j] + h2 * k1[j]
+        rhs(stage, f, c, k2)
+        for j in range(x.size):
+            stage[j] = x[j] + h2 * k2[j]
+        rhs(stage, f, c, k3)
+        for j in range(x.size):
+            stage[j] = x[j] + h * k3[j]
+        rhs(stage, f, c, rate)
+        for j in range(x.size):
+            x[j] = x[j] + h6 * (k1[j] + 2.0 * (k2[j] + k3[j]) + rate[j])
+        servo_step(delta, target, servos)
+    return wetted
+
+
+def make_dynamics(params: VehicleParams, cross_flow_stations: int = 3) -> Dynamics:
+    """Build ẋ for ``params``, integrating the cross-flow drag over ``cross_flow_stations``.
+
+    The state is x = [u v w p q r  N E D φ θ ψ] (ν absolute, FRD; η in NED), the actuator
+    positions δ = [δ_r δ_s δ_b n] (rad, rad, rad, rad/s), the water velocity is NED (m/s)
+    and τ_ext is a generalised force on the body (N, N·m).
+    """
+    return Dynamics(kernel=Kernel(coefficients(params, cross_flow_stations), derivatives, advance))

@@ -13,8 +13,11 @@ the last step's final slope, and held over the four stages. That makes the forci
 second-order accurate (the midpoint rule) for the cost of one evaluation per step; holding
 it at the start of the step, a first-order rule, left a secular error that walked a drifting
 hull up and back through the water (0.04 m/s after 10 min at dt = 0.01 s; evaluating it at
-every RK4 stage agrees with the midpoint to 1e-4 m/s). No rclpy here: the plant node and
-the headless runner drive the same object.
+every RK4 stage agrees with the midpoint to 1e-4 m/s). A model with a compiled kernel
+(``auv_dynamics.dynamics.Kernel``, the NPS AUV II) runs the whole of ``advance`` in one
+compiled call; the others run the same scheme here in Python, with the environment from the
+same compiled kernel (``auv_dynamics.environment``). No rclpy here: the plant node and the
+headless runner drive the same object.
 
 In waves the initial velocity is taken through the wave motion: the hull starts moving with
 the water particles around it (plus the scenario's velocity), as a vehicle that has been in
@@ -31,20 +34,21 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from auv_dynamics.actuators import ActuatorBank
 from auv_dynamics.current import Current
 from auv_dynamics.disturbance import Disturbance
+from auv_dynamics.environment import NO_WAVES, NOTHING, Environment, water_and_load
 from auv_dynamics.errors import BroachError, DivergenceError
 from auv_dynamics.kinematics import Matrix3, rotation_matrix
 from auv_dynamics.models import model_class
 from auv_dynamics.vehicle import VehicleParams
-from auv_dynamics.wave_loads import HullInWaves
+from auv_dynamics.wave_loads import BROACH_WETTED, HullInWaves
 from auv_dynamics.waves import WaveField
 
 _ZERO3 = (0.0, 0.0, 0.0)
 _ZERO6 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-#: the hull's wetted fraction below which it has broached: it broke the sea surface
-BROACH_WETTED = 0.95
 
 
 @dataclass(frozen=True)
@@ -79,7 +83,13 @@ class Plant:
         body = vehicle.rigid_body
         self.hull = (HullInWaves(waves, body.length, body.displaced_volume, body.rho, body.g,
                                  model.added_mass_matrix(vehicle)) if waves is not None else None)
+        #: the sea and the disturbance as the environment kernel takes them
+        self._sea = (waves.components if waves is not None else NO_WAVES,
+                     self.hull.params if self.hull is not None else NOTHING,
+                     disturbance.array if disturbance is not None else NOTHING)
         self._dynamics = model.make_dynamics(vehicle)
+        self._kernel = self._dynamics.kernel
+        assert self._kernel is None or self.layout.view is None   # a kernel integrates the 6-DOF view
         self.actuators = ActuatorBank(vehicle.actuators, dt)
         if initial.actuators:
             self.actuators.reset(initial.actuators)
@@ -91,11 +101,13 @@ class Plant:
             wn, we, wd = water.velocity_ned
             for i in range(3):
                 velocity[i] += rot[0][i] * wn + rot[1][i] * we + rot[2][i] * wd
+        #: the state (a list of floats; the kernel integrates ``_state``, its array)
         self.x: list[float] = self.layout.initial([*velocity, *initial.position, *initial.attitude])
+        self._state = np.array(self.x, dtype=float)
         #: the forcing changes within a control period: evaluated per integration step
         self._varying = self.hull is not None or disturbance is not None
         #: ẋ at the end of the last step: the predictor of the next step's midpoint (varying forcing only)
-        self._rate: Sequence[float] = self.derivatives() if self._varying else ()
+        self._rate = np.array(self.derivatives() if self._varying else np.zeros(len(self.x)), dtype=float)
 
     @property
     def time(self) -> float:
@@ -123,29 +135,31 @@ class Plant:
         x = self.view()
         return self.waves.elevation(x[6], x[7], self.time)
 
+    def _environment(self, x: Sequence[float] | np.ndarray, t: float) -> Environment:
+        """The environment kernel's values (``auv_dynamics.environment``) at state x (a list, or
+        the kernel's array of a 6-DOF state), time t."""
+        current = self.current_ned
+        if not self._varying:
+            return (*current, *_ZERO6, 1.0)
+        view = x if isinstance(x, np.ndarray) else np.array(self.layout.to_view(x), dtype=float)
+        return water_and_load(view, float(t), current, *self._sea)
+
     def environment(self, x: Sequence[float], t: float) -> tuple[Sequence[float], Sequence[float], float]:
         """The water's velocity (NED), the external load (the waves' τ_w plus the prescribed
         disturbance τ_e, body) and the hull's wetted fraction at state x, time t."""
-        current = self.current_ned
-        if not self._varying:
-            return current, _ZERO6, 1.0
-        v = self.layout.to_view(x)
-        rot = rotation_matrix(v[9], v[10], v[11])
-        water, tau, wetted = current, _ZERO6, 1.0
-        if self.hull is not None:
-            u, vv, w = v[0], v[1], v[2]
-            vel = [row[0] * u + row[1] * vv + row[2] * w for row in rot]
-            waves = self.hull.forcing((v[6], v[7], v[8]), rot, vel, t)
-            wn, we, wd = waves.velocity_ned
-            water, tau, wetted = (current[0] + wn, current[1] + we, current[2] + wd), waves.tau, waves.wetted
-        if self.disturbance is not None:
-            tau = [a + b for a, b in zip(tau, self.disturbance.body(t, rot), strict=True)]
-        return water, tau, wetted
+        env = self._environment(x, t)
+        return env[0:3], env[3:9], env[9]
 
-    def derivatives(self) -> tuple[float, ...]:
+    def derivatives(self) -> Sequence[float]:
         """ẋ at the present state, actuator positions and environment."""
-        water, tau, _ = self.environment(self.x, self.time)
-        return self._dynamics.derivatives(self.x, self.actuators.positions, water, tau)
+        kernel = self._kernel
+        if kernel is None:
+            env = self._environment(self.x, self.time)
+            return self._dynamics.derivatives(self.x, self.actuators.positions, env[0:3], env[3:9])
+        out = np.empty(self._state.size)
+        kernel.derivatives(self._state, self.actuators.values, self._environment(self._state, self.time),
+                           kernel.coefficients, out)
+        return out.tolist()
 
     def view_derivatives(self) -> Sequence[float]:
         """The time derivative of the 6-DOF view (the layout's map is linear)."""
@@ -158,19 +172,40 @@ class Plant:
 
     def advance(self, command: Sequence[float], steps: int) -> None:
         """Hold ``command`` (vehicle joint order) for ``steps`` integration steps."""
+        bank = self.actuators
+        if self._kernel is not None:
+            kernel = self._kernel
+            wetted = kernel.advance(self._state, self._rate, bank.values, bank.command(command),
+                                    bank.servos, kernel.coefficients, self.current_ned, *self._sea, self.step_count,
+                                    self.dt, steps)
+            if wetted < BROACH_WETTED:
+                self._broached(wetted)
+            self.x = x = self._state.tolist()
+        else:
+            x = self._advance_python(bank.clip(command), steps)
+        self.step_count += steps
+        if self.current is not None:
+            self.current.step()
+        if not all(map(math.isfinite, x)):
+            msg = f'plant state diverged at t = {self.time:.3f} s: ' + ', '.join(f'{v:.3g}' for v in x)
+            raise DivergenceError(msg)
+
+    def _advance_python(self, target: np.ndarray, steps: int) -> list[float]:
+        """``advance`` for a model without a kernel: the same scheme with its Python forcing and rhs."""
         forcing, rhs = self._dynamics.forcing, self._dynamics.rhs
+        assert forcing is not None and rhs is not None
         h = self.dt
         h2, h6 = h / 2.0, h / 6.0
         bank = self.actuators
-        x, rate = self.x, self._rate
+        x, rate = self.x, self._rate.tolist()
         water, tau = self.current_ned, _ZERO6
-        target = bank.clip(command)
         for i in range(steps):
             if self._varying:
                 t = (self.step_count + i) * h
-                water, tau, wetted = self.environment([a + h2 * b for a, b in zip(x, rate)], t + h2)
-                if i == 0 and wetted < BROACH_WETTED:
-                    self._broached(wetted)
+                env = self._environment([a + h2 * b for a, b in zip(x, rate)], t + h2)
+                if i == 0 and env[9] < BROACH_WETTED:
+                    self._broached(env[9])
+                water, tau = env[0:3], env[3:9]
             f = forcing(bank.positions, water, tau)
             k1 = rhs(x, f)
             k2 = rhs([a + h2 * b for a, b in zip(x, k1)], f)
@@ -178,11 +213,6 @@ class Plant:
             rate = rhs([a + h * b for a, b in zip(x, k3)], f)
             x = [a + h6 * (b1 + 2.0 * (b2 + b3) + b4) for a, b1, b2, b3, b4 in zip(x, k1, k2, k3, rate)]
             bank.step(target)
-        self._rate = rate
+        self._rate[:] = rate
         self.x = x
-        self.step_count += steps
-        if self.current is not None:
-            self.current.step()
-        if not all(map(math.isfinite, x)):
-            msg = f'plant state diverged at t = {self.time:.3f} s: ' + ', '.join(f'{v:.3g}' for v in x)
-            raise DivergenceError(msg)
+        return x

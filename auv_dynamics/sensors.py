@@ -109,8 +109,8 @@ class Body(Protocol):
 
 
 def _noisy(stream: GaussianStream, values: tuple[float, ...], noise: NoiseParams) -> tuple[float, ...]:
-    draws = stream.take(len(values))
-    return tuple(v + noise.bias + noise.sigma * n for v, n in zip(values, draws, strict=True))
+    bias, sigma = noise.bias, noise.sigma
+    return tuple([v + bias + sigma * n for v, n in zip(values, stream.take(len(values)), strict=True)])
 
 
 class Imu:
@@ -125,16 +125,14 @@ class Imu:
         """Sample the body's 6-DOF view with its acceleration ν̇ and rotation R_b^n."""
         x = body.view()
         u, v, w, p, q, r = x[0:6]
-        a, rot = body.view_derivatives(), body.rotation()
-        ax = a[0] + q * w - r * v - rot[2][0] * self._g
-        ay = a[1] + r * u - p * w - rot[2][1] * self._g
-        az = a[2] + p * v - q * u - rot[2][2] * self._g
-        s = self.spec
-        return ImuReading(
-            attitude=_noisy(self._noise, (x[9], x[10], x[11]), s.attitude),
-            rates=_noisy(self._noise, (p, q, r), s.gyro),
-            specific_force=_noisy(self._noise, (ax, ay, az), s.accel),
-        )
+        a, (_, _, down) = body.view_derivatives(), body.rotation()
+        g = self._g
+        ax = a[0] + q * w - r * v - down[0] * g
+        ay = a[1] + r * u - p * w - down[1] * g
+        az = a[2] + p * v - q * u - down[2] * g
+        s, noise = self.spec, self._noise
+        return ImuReading(_noisy(noise, (x[9], x[10], x[11]), s.attitude), _noisy(noise, (p, q, r), s.gyro),
+                          _noisy(noise, (ax, ay, az), s.accel))
 
 
 class Dvl:

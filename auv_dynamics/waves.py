@@ -21,7 +21,8 @@ amplitudes, it comes from following the linear kinematics along a particle's pat
 
 The vertical is NED (down positive); the complex form below (z = -d + i s) gives every
 component's kinematics from one exponential. The loads these kinematics put on a hull are
-``auv_dynamics.wave_loads``.
+``auv_dynamics.wave_loads``, a compiled kernel (``auv_dynamics.jit``) that reads the components
+from one array, ``WaveField.components``.
 """
 
 from __future__ import annotations
@@ -31,7 +32,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from auv_dynamics.jit import njit
+
 G = 9.81
+#: rows of ``WaveField.components``: k_i, ω_i, φ_i, A_i, and A_i ω_i, A_i ω_i², A_i k_i ω_i (the
+#: amplitudes of the particle velocity, of its time derivative and of its gradient)
+K, OMEGA, PHASE, AMPLITUDE, A_OMEGA, A_OMEGA2, A_K_OMEGA = range(7)
 
 
 @dataclass(frozen=True)
@@ -70,6 +76,10 @@ class WaveField:
         self.k = omega**2 / G
         self.phase = rng.uniform(0.0, 2.0 * math.pi, n)
         self.cos_dir, self.sin_dir = math.cos(params.direction), math.sin(params.direction)
+        a = self.amplitude
+        #: the components as the kernels read them, one row per quantity (``K``, ``OMEGA``, …)
+        self.components = np.ascontiguousarray(np.vstack([self.k, omega, self.phase, a, a * omega,
+                                                          a * omega**2, a * self.k * omega]))
 
     @property
     def m0(self) -> float:
@@ -82,8 +92,7 @@ class WaveField:
 
     def elevation(self, north: float, east: float, t: float) -> float:
         """Sea-surface elevation ζ (m, up) at a point at time t."""
-        theta = self.k * self.along(north, east) - self.omega * t + self.phase
-        return float(np.dot(self.amplitude, np.cos(theta)))
+        return surface_elevation(self.components, self.along(north, east), t)
 
     def amplitudes(self, t: float) -> np.ndarray:
         """Complex amplitudes a_i = A_i e^{i(φ_i - ω_i t)} at time t: ζ = Re Σ a_i e^{i k_i s}, and
@@ -95,3 +104,13 @@ class WaveField:
         """Mean Lagrangian (Stokes) drift at ``depth`` along β_w, m/s: U_s = Σ ω_i k_i A_i² e^{-2 k_i d}
         (deep water, summed over the sampled components)."""
         return float(np.sum(self.omega * self.k * self.amplitude**2 * np.exp(-2.0 * self.k * depth)))
+
+
+@njit
+def surface_elevation(components: np.ndarray, along: float, t: float) -> float:
+    """ζ = Σ A_i cos(k_i s - ω_i t + φ_i) at the distance s along β_w, time t (``WaveField.components``)."""
+    zeta = 0.0
+    for i in range(components.shape[1]):
+        zeta += components[AMPLITUDE, i] * math.cos(components[K, i] * along - components[OMEGA, i] * t
+                                                     + components[PHASE, i])
+    return zeta

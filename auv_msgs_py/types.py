@@ -9,7 +9,7 @@ imports a core or ROS.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from enum import StrEnum
 
 from auv_msgs_py.mission import Point, Segment
@@ -43,8 +43,11 @@ Reading = ImuReading | DvlReading | DepthReading
 
 def is_finite(reading: Reading) -> bool:
     """Whether every value of a sensor reading is finite (a receiver rejects one that is not)."""
-    values = (getattr(reading, f.name) for f in fields(reading))
-    return all(math.isfinite(x) for v in values for x in (v if isinstance(v, tuple) else (v,)))
+    isfinite = math.isfinite
+    for value in vars(reading).values():
+        if not (all(map(isfinite, value)) if isinstance(value, tuple) else isfinite(value)):
+            return False
+    return True
 
 
 @dataclass(frozen=True)

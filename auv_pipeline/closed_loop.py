@@ -11,8 +11,7 @@ unchanged.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
-from typing import Any, Protocol
+from typing import Any, NamedTuple, Protocol
 
 from auv_control.control_output import ControlOutput
 from auv_msgs_py.frames import attitude_through_quaternion, wire_state
@@ -35,19 +34,21 @@ class Guidance(Protocol):
 Controller = Callable[..., ControlOutput]
 
 
+_READINGS = (ImuReading, DvlReading, DepthReading)
+
+
 def wire_reading(name: str, reading: Any) -> Any:
     """A sensor reading as the navigator receives it from its message (None: rejected as non-finite)."""
-    if isinstance(reading, ImuReading | DvlReading | DepthReading) and not is_finite(reading):
+    if isinstance(reading, _READINGS) and not is_finite(reading):
         return None
     if isinstance(reading, ImuReading):
-        return replace(reading, attitude=attitude_through_quaternion(*reading.attitude))
+        return ImuReading(attitude_through_quaternion(*reading.attitude), reading.rates, reading.specific_force)
     if name == 'truth':
         return wire_state(reading)
     return reading
 
 
-@dataclass(frozen=True)
-class LoopStep:
+class LoopStep(NamedTuple):
     """One control step: the estimate, the leg, the guidance, each controller's output and the
     limited command; ``command`` is None once the mission is over (``aborted`` says why if it
     did not complete)."""
@@ -73,6 +74,10 @@ class ClosedLoop:
         self.guidance, self._guidance_reads = guidance[0], tuple(guidance[1])
         self.controllers = {plane: law for plane, (law, _) in controllers.items()}
         self._controller_reads = {plane: tuple(reads) for plane, (_, reads) in controllers.items()}
+        self._laws = tuple((plane, law, self._controller_reads[plane]) for plane, law in self.controllers.items())
+        #: whether a law reads the obstacles (their wire round trip is skipped otherwise)
+        self._obstacles = any('obstacles' in reads
+                              for reads in (self._guidance_reads, *self._controller_reads.values()))
         self.command = command
 
     def step(self, t: float, readings: Mapping[str, Any]) -> LoopStep:
@@ -90,11 +95,11 @@ class ClosedLoop:
         leg = self.mission.step(t_ns, nav)
         if leg is None:
             return LoopStep(nav, None, None, {}, None, self.mission.reason if self.mission.state == ABORTED else None)
-        inputs: dict[str, Any] = {'estimate': nav, 'leg': leg, 'time': t_ns / 1e9,
-                                  'obstacles': wire_obstacles(readings.get('obstacles') or ())}
-        guidance = self.guidance.update(*(inputs[k] for k in self._guidance_reads))
+        inputs: dict[str, Any] = {'estimate': nav, 'leg': leg, 'time': t_ns / 1e9}
+        if self._obstacles:
+            inputs['obstacles'] = wire_obstacles(readings.get('obstacles') or ())
+        guidance = self.guidance.update(*[inputs[k] for k in self._guidance_reads])
         inputs['guidance'] = guidance
-        outputs = {plane: law(*(inputs[k] for k in self._controller_reads[plane]))
-                   for plane, law in self.controllers.items()}
+        outputs = {plane: law(*[inputs[k] for k in reads]) for plane, law, reads in self._laws}
         parts = {joint: value for out in outputs.values() for joint, value in out.commands.items()}
         return LoopStep(nav, leg, guidance, outputs, self.command(t, self.command.merge(parts)))

@@ -4,6 +4,7 @@ or compare recorded runs."""
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from collections.abc import Sequence
@@ -12,6 +13,7 @@ from typing import TYPE_CHECKING
 
 from auv_analysis.errors import AnalysisError
 from auv_bag.errors import BagError, BagReadError
+from auv_campaign.errors import CampaignError
 from auv_config.errors import ConfigError
 from auv_config.scenario import MODES, Scenario, list_scenarios, load_scenario
 from auv_dynamics.errors import DivergenceError
@@ -22,7 +24,8 @@ from auv_sim.errors import LaunchError
 if TYPE_CHECKING:
     from auv_sim.launcher import RunResult
 
-ERRORS = (ConfigError, LaunchError, BagError, BagReadError, AnalysisError, DomainError, DivergenceError)
+ERRORS = (ConfigError, LaunchError, BagError, BagReadError, AnalysisError, DomainError, DivergenceError,
+          CampaignError)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -61,6 +64,19 @@ def _parser() -> argparse.ArgumentParser:
     cmp.add_argument('bags', type=Path, nargs='+', help='two or more bags')
     cmp.add_argument('--out', type=Path, default=Path('runs/comparison'), help='output directory')
     cmp.add_argument('--format', default='png', help='figure format: png or svg')
+    camp = sub.add_parser('campaign', help='many headless runs (seeds, seas, grids, model error) on Dask, '
+                                           'results in Parquet, and their report')
+    camp.add_argument('spec', help='a campaign spec: a name under config/campaigns/ or a path to a YAML file')
+    camp.add_argument('--out', type=Path, help='results directory (default runs/campaigns/<name>/); '
+                                               'a campaign started again there skips the runs it holds')
+    camp.add_argument('--scheduler', metavar='ADDRESS', help='an existing Dask scheduler (tcp://host:8786) '
+                                                             'instead of the embedded local cluster')
+    camp.add_argument('--workers', type=int, help='worker processes of the embedded cluster (default: one per core)')
+    camp.add_argument('--quiet', action='store_true', help='no progress bar')
+    rep = sub.add_parser('campaign-report', help='rebuild the report of a campaign from its results file')
+    rep.add_argument('results', type=Path, help='a campaign\'s results.parquet')
+    rep.add_argument('--out', type=Path, help='output directory (default: beside the results)')
+    rep.add_argument('--format', default='png', help='figure format: png or svg')
     return p
 
 
@@ -80,6 +96,35 @@ def _compare(bags: list[Path], out: Path, fmt: str) -> int:
     report = compare_bags(bags, out, fmt)
     print((report.out / 'comparison.md').read_text().split('\n## Figures')[0].strip())
     print(f'comparison  : {report.out / "comparison.md"} ({len(report.figures)} overlay figures)')
+    return 0
+
+
+def _campaign(args: argparse.Namespace) -> int:
+    from auv_campaign.engine import run_campaign
+    from auv_campaign.report import campaign_report
+    from auv_campaign.spec import load_spec
+
+    if args.workers is not None and args.scheduler is not None:
+        raise LaunchError('--workers sizes the embedded cluster: drop it with --scheduler')
+    if args.workers is not None and not 1 <= args.workers <= 256:
+        raise LaunchError(f'--workers: must be an integer in [1, 256], got {args.workers}')
+    spec = load_spec(args.spec)
+    out = args.out if args.out is not None else Path('runs') / 'campaigns' / spec.name
+    where = args.scheduler or f'a local cluster of {args.workers or os.cpu_count()} workers'
+    print(f'campaign {spec.name}: {spec.size} runs on {where}, results in {out}', flush=True)
+    try:
+        summary = run_campaign(spec, out, scheduler=args.scheduler, workers=args.workers, progress=not args.quiet)
+    except KeyboardInterrupt:
+        print(f'auv-sim: campaign interrupted; its finished runs are in {out / "results.parquet"}: '
+              'start it again to resume', file=sys.stderr)
+        return 130
+    print(f'runs        : {summary.flown} flown now ({summary.failed} failed), {summary.skipped} already recorded, '
+          f'{summary.total} in all')
+    if summary.flown:
+        print(f'speed       : {summary.sim_time:.0f} s simulated in {summary.wall_time:.1f} s wall '
+              f'({summary.real_time_factor:.0f}x real time, all workers)')
+    print(f'results     : {summary.results}')
+    print(f'report      : {campaign_report(summary.results)}')
     return 0
 
 
@@ -188,6 +233,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 0
         if args.command == 'compare':
             return _compare(args.bags, args.out, args.format)
+        if args.command == 'campaign':
+            return _campaign(args)
+        if args.command == 'campaign-report':
+            from auv_campaign.report import campaign_report
+
+            print(f'report      : {campaign_report(args.results, args.out, args.format)}')
+            return 0
         return _run(args)
     except ERRORS as exc:
         print(f'auv-sim: {exc}', file=sys.stderr)

@@ -10,6 +10,8 @@ arrays preallocated for the whole run.
 
 from __future__ import annotations
 
+import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,13 +25,19 @@ from auv_dynamics.errors import BroachError
 from auv_dynamics.world import World
 from auv_msgs_py.types import MODE_NAMES, AdaptiveState, SlidingState
 
+#: control steps between two looks at the wall clock (a run's wall budget)
+BUDGET_CHECK = 100
+#: guidance mode → its code in ``GuidanceTrace.mode``
+_MODE_CODES = {name: code for code, name in enumerate(MODE_NAMES)}
+
 
 @dataclass(frozen=True)
 class GuidanceTrace:
     """Closed-loop extras per guided control step (every step but the one that completes
     the mission, which has no guidance output — as in a bag): estimate, active waypoint,
     mode code (index in ``MODE_NAMES``), along-track distance and depth reference (m), desired
-    heading and pitch (rad) and speed (m/s, NaN where none), the depth law's sliding state
+    heading and pitch (rad) and speed (m/s, NaN where none), the guidance's reference point (N, E:
+    the look-ahead or path point, or a trajectory's p_d), the depth law's sliding state
     [σ, φ, δ_eq, feasible] (NaN rows for a law without one), and per plane with an adaptive law its
     parameter estimates (one row per step)."""
 
@@ -41,6 +49,7 @@ class GuidanceTrace:
     desired_heading: np.ndarray
     desired_pitch: np.ndarray
     desired_speed: np.ndarray
+    reference: np.ndarray
     sliding: np.ndarray
     estimates: dict[str, np.ndarray]
     reached_at: tuple[int, ...]
@@ -49,7 +58,8 @@ class GuidanceTrace:
 @dataclass(frozen=True)
 class HeadlessResult:
     """Truth at every control step: t (s), x (12-state NED/FRD), actuators, commands; the
-    run ends early when the mission completes or is aborted, or when the hull broaches."""
+    run ends early when the mission completes or is aborted, when the hull broaches, or when it
+    has taken longer than its wall budget (``over_budget``)."""
 
     t: np.ndarray
     x: np.ndarray
@@ -59,10 +69,13 @@ class HeadlessResult:
     complete: bool
     guidance: GuidanceTrace | None
     aborted: str | None = None   # why the run was cut short (a silent sensor, the budget spent, a broach)
+    over_budget: bool = False
 
 
-def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessResult:
-    """Run ``scenario`` until its source is done (or for ``duration`` s of sim time)."""
+def run_headless(scenario: Scenario, duration: float | None = None, wall_budget: float | None = None) -> HeadlessResult:
+    """Run ``scenario`` until its source is done (or for ``duration`` s of sim time, or until
+    ``wall_budget`` s of wall time are spent: checked every ``BUDGET_CHECK`` control steps)."""
+    deadline = time.monotonic() + wall_budget if wall_budget is not None else math.inf
     world = World(world_config(scenario))
     table = scenario.open_loop
     gnc = scenario.gnc
@@ -83,34 +96,40 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
     desired = np.empty(steps + 1)
     pitch_ref = np.empty(steps + 1)
     speed_ref = np.empty(steps + 1)
+    reference = np.empty((steps + 1, 2))
     sliding = np.full((steps + 1, 4), np.nan)
     estimates: dict[str, np.ndarray] = {}
     complete = False
     aborted: str | None = None
+    over_budget = False
     mission_over = False   # the closed loop ended it (its last step has no guidance output)
+    plant = world.plant
     k = 0
     for k in range(steps + 1):
         tk = world.time
         t[k] = tk
-        view = world.plant.view()
+        view = plant.view()
         x[k] = view
-        act[k] = world.plant.actuators.positions
+        act[k] = plant.actuators.values
         sample = world.sample_sensors()
         if loop is not None:
-            out = loop.step(tk, {**sample, 'truth': view})
-            if out.guidance is None:
+            sample['truth'] = view
+            out = loop.step(tk, sample)
+            g = out.guidance
+            if g is None:
                 complete = out.aborted is None
                 aborted = out.aborted
                 mission_over = True
                 break
             nav[k] = out.nav
-            waypoint[k] = out.guidance.waypoint
-            mode[k] = MODE_NAMES.index(out.guidance.mode)
-            along[k] = out.guidance.along_track
-            depth_ref[k] = out.guidance.depth
-            desired[k] = out.guidance.desired_heading
-            pitch_ref[k] = out.guidance.desired_pitch
-            speed_ref[k] = out.guidance.desired_speed
+            waypoint[k] = g.waypoint
+            mode[k] = _MODE_CODES[g.mode]
+            along[k] = g.along_track
+            depth_ref[k] = g.depth
+            desired[k] = g.desired_heading
+            pitch_ref[k] = g.desired_pitch
+            speed_ref[k] = g.desired_speed
+            reference[k] = g.reference
             for plane, law_out in out.outputs.items():
                 d = law_out.diagnostics
                 if isinstance(d, SlidingState) and plane == 'depth':
@@ -133,14 +152,17 @@ def run_headless(scenario: Scenario, duration: float | None = None) -> HeadlessR
             except BroachError as exc:
                 aborted = f'plant: {exc}'
                 break
+        if k % BUDGET_CHECK == 0 and time.monotonic() > deadline:
+            over_budget = True
+            break
     n = k + 1
     trace = None
     if loop is not None:
         m = k if mission_over else n
         trace = GuidanceTrace(nav[:m], waypoint[:m], mode[:m], along[:m], depth_ref[:m], desired[:m], pitch_ref[:m],
-                              speed_ref[:m], sliding[:m], {plane: e[:m] for plane, e in estimates.items()},
-                              tuple(loop.mission.switcher.reached_at))
-    return HeadlessResult(t[:n], x[:n], act[:n], cmd[:n], limit.limiter, complete, trace, aborted)
+                              speed_ref[:m], reference[:m], sliding[:m],
+                              {plane: e[:m] for plane, e in estimates.items()}, tuple(loop.mission.switcher.reached_at))
+    return HeadlessResult(t[:n], x[:n], act[:n], cmd[:n], limit.limiter, complete, trace, aborted, over_budget)
 
 
 def headless_trace(res: HeadlessResult) -> ClosedLoopTrace:

@@ -12,7 +12,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ('auv_msgs_py', 'auv_dynamics', 'auv_guidance', 'auv_control', 'auv_pipeline', 'auv_config', 'auv_ros',
-            'auv_bag', 'auv_analysis', 'auv_sim')
+            'auv_bag', 'auv_analysis', 'auv_sim', 'auv_campaign')
 CONTRACT_SHELL = {'auv_msgs_py.messages', 'auv_msgs_py.qos'}   # the rclpy codec of the contract
 CORES = ('auv_dynamics', 'auv_guidance', 'auv_control', 'auv_pipeline')
 #: layer → the layers it may import
@@ -43,7 +43,8 @@ def layer(module: str) -> str | None:
         return 'contract'
     if parts[0] in CORES:
         return 'core'
-    return {'auv_config': 'config', 'auv_bag': 'bag', 'auv_analysis': 'analysis', 'auv_sim': 'tools'}[parts[0]]
+    return {'auv_config': 'config', 'auv_bag': 'bag', 'auv_analysis': 'analysis', 'auv_sim': 'tools',
+            'auv_campaign': 'tools'}[parts[0]]
 
 
 def imports(source: str, module: str) -> list[str]:

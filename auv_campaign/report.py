@@ -1,0 +1,200 @@
+"""The report of a campaign: ``campaign.md`` and its figures, from the results file alone.
+
+Per scenario (and cross variant) × sea: the distribution of the headline metrics across seeds as
+box plots, their median / 95th percentile / max, the pass rate against the spec's thresholds,
+the outcomes, and the worst runs, each with the ``auv-sim run`` command that repeats it alone as
+a node graph recording a bag. A cross campaign adds the controller × vehicle table: rows the
+controller of a plane on a vehicle, columns the seas, cells the median and 95th percentile of
+the plane's metric (``table:`` of the spec). Percentiles are numpy's linear ones, over the runs
+that have the metric (an aborted run keeps the metrics of what it flew; a failed one has none).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use('Agg')
+import numpy as np
+from matplotlib.figure import Figure
+
+from auv_campaign.errors import CampaignError
+from auv_campaign.metrics import METRICS
+from auv_campaign.results import SPEC_KEY, read_results
+from auv_campaign.worker import OUTCOMES
+
+#: runs listed as the worst of each group
+WORST = 3
+
+
+@dataclass(frozen=True)
+class Group:
+    """The runs of one scenario variant in one sea."""
+
+    scenario: str
+    swap: str
+    sea: str
+    rows: tuple[Mapping[str, Any], ...]
+
+    @property
+    def label(self) -> str:
+        """``scenario [plane:controller] / sea``."""
+        return f'{self.scenario}{f" [{self.swap}]" if self.swap else ""} / {self.sea}'
+
+    def values(self, metric: str) -> np.ndarray:
+        """The finite values of ``metric`` across the group's runs."""
+        v = np.array([r.get(metric) if r.get(metric) is not None else math.nan for r in self.rows], dtype=float)
+        return v[np.isfinite(v)]
+
+
+def _fmt(value: float, metric: str) -> str:
+    if not math.isfinite(value):
+        return '–'
+    if METRICS[metric].unit == '':
+        return f'{value:.1%}' if metric.startswith('saturation') else f'{value:.0f}'
+    return f'{value:.3g}'
+
+
+def _stats(values: np.ndarray, metric: str) -> str:
+    if not len(values):
+        return '–'
+    med, p95 = np.percentile(values, [50, 95])
+    return f'{_fmt(med, metric)} / {_fmt(p95, metric)} / {_fmt(values.max(), metric)}'
+
+
+def passed(row: Mapping[str, Any], thresholds: Mapping[str, float]) -> bool:
+    """Whether a run completed with every threshold metric within its bound."""
+    if row.get('outcome') != 'complete':
+        return False
+    return all(row.get(m) is not None and math.isfinite(row[m]) and row[m] <= bound for m, bound in thresholds.items())
+
+
+def _groups(rows: Sequence[Mapping[str, Any]]) -> list[Group]:
+    keys = dict.fromkeys((r['scenario'], r.get('swap') or '', r['sea']) for r in rows)
+    return [Group(s, w, sea, tuple(r for r in rows if (r['scenario'], r.get('swap') or '', r['sea']) == (s, w, sea)))
+            for s, w, sea in keys]
+
+
+def _command(row: Mapping[str, Any], campaign: str) -> str:
+    sets = ''.join(f" --set '{s}'" for s in json.loads(row.get('sets') or '[]'))
+    return (f'auv-sim run {row["scenario"]} --sea {row["sea"]} --seed {row["seed"]}{sets} '
+            f'--bag runs/{campaign}-{row["run_id"]}')
+
+
+def _worst(group: Group, metric: str) -> list[Mapping[str, Any]]:
+    """The failed runs first, then the largest ``metric``."""
+    def badness(r: Mapping[str, Any]) -> tuple[int, float]:
+        v = r.get(metric)
+        return (OUTCOMES.index(r.get('outcome', 'failed')), v if v is not None and math.isfinite(v) else math.inf)
+    return sorted(group.rows, key=badness, reverse=True)[:WORST]
+
+
+def cross_table(rows: Sequence[Mapping[str, Any]], table: Mapping[str, str], seas: Sequence[str]) -> list[str]:
+    """Markdown lines of the controller × vehicle table (cells: median / p95 of the plane's metric)."""
+    cells: dict[tuple[str, str, str, str], dict[str, list[float]]] = {}
+    for r in rows:
+        planes = [r['swap'].split(':')[0]] if r.get('swap') else [p for p in table if r.get(f'{p}_controller')]
+        for plane in planes:
+            controller = r['swap'].split(':')[1] if r.get('swap') else r[f'{plane}_controller']
+            key = (controller, plane, r.get('vehicle') or '?', r['scenario'])
+            v = r.get(table[plane])
+            cells.setdefault(key, {}).setdefault(r['sea'], [])
+            if v is not None and math.isfinite(v):
+                cells[key][r['sea']].append(v)
+    lines = ['| controller (plane) | vehicle | scenario | metric | ' + ' | '.join(seas) + ' |',
+             '|---|---|---|---|' + '---|' * len(seas)]
+    for (controller, plane, vehicle, scenario), by_sea in sorted(cells.items()):
+        metric = table[plane]
+        out = []
+        for sea in seas:
+            v = np.array(by_sea.get(sea, []))
+            out.append(f'{_fmt(float(np.median(v)), metric)} / {_fmt(float(np.percentile(v, 95)), metric)}'
+                       if len(v) else '–')
+        unit = METRICS[metric].unit
+        lines.append(f'| {controller} ({plane}) | {vehicle} | {scenario} | {metric}{f" ({unit})" if unit else ""} | '
+                     + ' | '.join(out) + ' |')
+    return lines
+
+
+def _box_figure(groups: Sequence[Group], metric: str, path: Path) -> None:
+    fig = Figure(figsize=(max(6.0, 0.9 * len(groups) + 2.0), 4.5), layout='constrained')
+    ax = fig.add_subplot()
+    data = [g.values(metric) for g in groups]
+    ax.boxplot([d if len(d) else [math.nan] for d in data], tick_labels=[g.label for g in groups], showfliers=True)
+    ax.tick_params(axis='x', labelrotation=30, labelsize=7)
+    unit = METRICS[metric].unit
+    ax.set(ylabel=f'{metric}{f" ({unit})" if unit else ""}', title=f'{metric}: {METRICS[metric].description}')
+    ax.grid(alpha=0.3)
+    fig.savefig(path, dpi=110)
+
+
+def campaign_report(results: Path, out: Path | None = None, fmt: str = 'png') -> Path:
+    """Write ``campaign.md`` and its figures beside ``results`` (or into ``out``); return the report's path."""
+    if fmt not in ('png', 'svg'):
+        raise CampaignError(f'--format: must be png or svg, got {fmt!r}')
+    table = read_results(results)
+    meta = (table.schema.metadata or {}).get(SPEC_KEY)
+    if meta is None:
+        raise CampaignError(f'{results}: no campaign spec in its metadata: not written by `auv-sim campaign`')
+    spec = json.loads(meta)
+    rows = table.to_pylist()
+    out = out if out is not None else results.parent
+    out.mkdir(parents=True, exist_ok=True)
+    headline, thresholds = spec['headline'], spec['thresholds']
+    groups = _groups(rows)
+    outcomes = {o: sum(r.get('outcome') == o for r in rows) for o in OUTCOMES}
+    sim = sum(r.get('sim_time') or 0.0 for r in rows)
+    wall = sum(r.get('wall_time') or 0.0 for r in rows)
+    lines = [f'# Campaign {spec["name"]}', '', *([spec['description'], ''] if spec.get('description') else []),
+             f'{len(rows)} runs: ' + ', '.join(f'{n} {o.replace("_", " ")}' for o, n in outcomes.items()) + '. '
+             f'{sim:.0f} s simulated in {wall:.1f} s of run wall time ({sim / wall if wall else 0:.0f}x real time '
+             'per worker).', '']
+    if thresholds:
+        lines += ['A run passes when it completes with ' + ', '.join(
+            f'{m} ≤ {b:g}{f" {METRICS[m].unit}" if METRICS[m].unit else ""}' for m, b in thresholds.items()) + '.', '']
+    lines += ['## Headline metrics', '', 'Cells: median / 95th percentile / max across seeds.', '',
+              '| scenario / sea | runs | outcomes | pass | ' + ' | '.join(
+                  f'{m}{f" ({METRICS[m].unit})" if METRICS[m].unit else ""}' for m in headline) + ' |',
+              '|---|---|---|---|' + '---|' * len(headline)]
+    for g in groups:
+        counts = ', '.join(f'{sum(r.get("outcome") == o for r in g.rows)} {o}' for o in OUTCOMES
+                           if any(r.get('outcome') == o for r in g.rows))
+        rate = sum(passed(r, thresholds) for r in g.rows) / len(g.rows) if thresholds else math.nan
+        lines.append(f'| {g.label} | {len(g.rows)} | {counts} | {f"{rate:.0%}" if thresholds else "–"} | '
+                     + ' | '.join(_stats(g.values(m), m) for m in headline) + ' |')
+    if spec.get('cross'):
+        lines += ['', '## Controller × vehicle', '', 'Cells: median / 95th percentile of the plane\'s metric across '
+                  'seeds; a row is a controller on a plane of a vehicle, the other planes keep the scenario\'s own.',
+                  '', *cross_table(rows, spec['table'], spec['seas'])]
+    lines += ['', f'## Worst runs (by {headline[0]})', '']
+    for g in groups:
+        lines.append(f'**{g.label}**')
+        lines.append('')
+        for r in _worst(g, headline[0]):
+            v = r.get(headline[0])
+            what = (f'{r.get("outcome")}: {r.get("reason")}' if r.get('outcome') != 'complete'
+                    else f'{headline[0]} {_fmt(v if v is not None else math.nan, headline[0])}')
+            lines.append(f'* seed {r["seed"]} ({what}): `{_command(r, spec["name"])}`')
+        lines.append('')
+    problems = [r for r in rows if r.get('outcome') != 'complete']
+    if problems:
+        reasons: dict[str, int] = {}
+        for r in problems:
+            key = f'{r.get("outcome")}: {(r.get("reason") or "").splitlines()[0][:160]}'
+            reasons[key] = reasons.get(key, 0) + 1
+        lines += ['## Runs that did not complete', '',
+                  *(f'* {n}× {k}' for k, n in sorted(reasons.items(), key=lambda kv: -kv[1])), '']
+    lines += ['## Figures', '']
+    for metric in headline:
+        path = out / f'box_{metric}.{fmt}'
+        _box_figure(groups, metric, path)
+        lines += [f'![{metric}]({path.name})', '']
+    report = out / 'campaign.md'
+    report.write_text('\n'.join(lines))
+    return report

@@ -1,0 +1,294 @@
+"""Campaign specs (config/campaigns/*.yaml), validated before anything starts.
+
+```yaml
+name: gao2012_monte_carlo
+description: ...
+scenarios: [gao2012_s_route, gao2012_3d]   # names under config/scenarios/ or paths
+cross: false          # true: each scenario's planes also flown by every other controller that fits
+seas: [calm, current, waves]
+seeds: {first: 1, count: 100}               # or a list of seeds
+grid:                 # optional: every combination is a run; a path starting with a plane means
+  heading.lam: [0.05, 0.1, 0.2]             # controllers.<plane>...
+model_error:          # optional: each coefficient × a seeded factor uniform in 1 ± percent/100
+  percent: 10
+  coefficients: [hydrodynamics.Nr, hydrodynamics.Mq]
+wall_budget: 300      # s of wall time a run may take before it is recorded as over its budget
+duration: 600         # optional: s of sim time each run is cut to
+headline: [cte_rms_long, cte_max_long, depth_error_rms, mission_time, saturation_rate]
+thresholds: {cte_rms_long: 1.0}             # a run passes when every listed metric is <= its bound
+table: {heading: cte_rms_long, depth: depth_error_rms, speed: cruise_speed_rms}   # cross table cells
+```
+
+The run list is the product scenarios (× cross variants) × seas × grid × seeds. Every distinct
+scenario variant is loaded once here, with the model-error factors at both ends of their range,
+so a field the scenarios reject is reported before any run starts, in the scenarios' own words.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from auv_campaign.errors import SpecError
+from auv_campaign.metrics import METRICS
+from auv_config.errors import ConfigError
+from auv_config.fields import Fields, shown
+from auv_config.files import config_dir, is_file, read_yaml
+from auv_config.gnc import PLANES
+from auv_config.model_error import FACTOR
+from auv_config.overrides import SOURCE_KEYS, TOP_KEYS
+from auv_config.scenario import NAME, load_scenario
+
+#: the most runs one campaign may list
+MAX_RUNS = 1_000_000
+#: the most model-error percentage (a factor stays within ``auv_config.model_error.FACTOR``)
+PERCENT_MAX = 100.0 * (FACTOR[1] - 1.0)
+DEFAULT_HEADLINE = ('cte_rms_long', 'cte_max_long', 'depth_error_rms', 'mission_time', 'saturation_rate')
+DEFAULT_TABLE = {'heading': 'cte_rms_long', 'depth': 'depth_error_rms', 'speed': 'cruise_speed_rms'}
+
+
+@dataclass(frozen=True)
+class ModelErrorDraw:
+    """Coefficients ('section.key') scaled by seeded factors uniform in 1 ± percent/100."""
+
+    percent: float
+    coefficients: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One scenario as a campaign flies it: the scenario, and the controller a cross campaign
+    swapped into one of its planes (none: the scenario's own)."""
+
+    scenario: str
+    swap: tuple[str, str] | None = None   # (plane, controller type)
+
+    @property
+    def sets(self) -> tuple[str, ...]:
+        """The ``--set`` that makes it."""
+        return () if self.swap is None else (f'controllers.{self.swap[0]}={{type: {self.swap[1]}}}',)
+
+
+@dataclass(frozen=True)
+class CampaignSpec:
+    """A validated campaign."""
+
+    name: str
+    description: str
+    variants: tuple[Variant, ...]
+    seas: tuple[str, ...]
+    seeds: tuple[int, ...]
+    grid: Mapping[str, tuple[Any, ...]]
+    model_error: ModelErrorDraw | None
+    wall_budget: float
+    duration: float | None
+    headline: tuple[str, ...]
+    thresholds: Mapping[str, float]
+    cross: bool = False
+    table: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_TABLE))
+    source: str = ''
+
+    def grid_points(self) -> list[dict[str, Any]]:
+        """Every combination of the grid's values (one empty point without a grid)."""
+        keys = list(self.grid)
+        return [dict(zip(keys, values, strict=True)) for values in itertools.product(*self.grid.values())]
+
+    @property
+    def size(self) -> int:
+        """How many runs the spec lists."""
+        return len(self.variants) * len(self.seas) * len(self.grid_points()) * len(self.seeds)
+
+
+def spec_path(name_or_path: str) -> Path:
+    """A spec file: a path, or a name under config/campaigns/."""
+    path = Path(name_or_path)
+    if is_file(path):
+        return path
+    named = config_dir() / 'campaigns' / f'{name_or_path}.yaml'
+    if is_file(named):
+        return named
+    known = ', '.join(sorted(p.stem for p in (config_dir() / 'campaigns').glob('*.yaml')))
+    raise SpecError(f'campaign {shown(name_or_path)}: no such file or shipped campaign; shipped: {known}')
+
+
+def grid_key(key: str) -> str:
+    """A grid key as a ``--set`` path (a path starting with a plane is under ``controllers``)."""
+    first = key.split('.', maxsplit=1)[0]
+    return f'controllers.{key}' if first in PLANES else key
+
+
+def _seeds(f: Fields) -> tuple[int, ...]:
+    raw = f.raw('seeds')
+    if isinstance(raw, list):
+        if not raw:
+            raise f.error('seeds', 'must list at least one seed')
+        seeds = tuple(Fields({'seed': s}, f.where(f'seeds[{i}]')).integer('seed', high=2**32 - 1)
+                      for i, s in enumerate(raw))
+        if len(set(seeds)) != len(seeds):
+            raise f.error('seeds', f'lists a seed twice: {shown(raw)}')
+        return seeds
+    sf = f.sub('seeds')
+    sf.only(('first', 'count'))
+    first = sf.integer('first', 0, high=2**32 - 1)
+    count = sf.integer('count', low=1, high=2**32 - first)
+    return tuple(range(first, first + count))
+
+
+def _grid(f: Fields) -> dict[str, tuple[Any, ...]]:
+    grid: dict[str, tuple[Any, ...]] = {}
+    for key, values in f.sub('grid', {}).data.items():
+        path = grid_key(str(key))
+        if path.split('.', maxsplit=1)[0] not in (*TOP_KEYS, *SOURCE_KEYS):
+            raise f.error(f'grid.{key}', f'is not a scenario field; a path starts with a plane ({", ".join(PLANES)}), '
+                                         f'{", ".join(TOP_KEYS)} or {", ".join(SOURCE_KEYS)}')
+        if not isinstance(values, list) or not values:
+            raise f.error(f'grid.{key}', f'must be a non-empty list of values, got {shown(values)}')
+        grid[path] = tuple(values)
+    return grid
+
+
+def _model_error(f: Fields) -> ModelErrorDraw | None:
+    if not f.has('model_error'):
+        return None
+    mf = f.sub('model_error')
+    mf.only(('percent', 'coefficients'))
+    percent = mf.positive('percent', ceiling=PERCENT_MAX)
+    raw = mf.raw('coefficients')
+    if not isinstance(raw, list) or not raw or not all(isinstance(c, str) and c.count('.') == 1 for c in raw):
+        raise mf.error('coefficients', f'must be a non-empty list of section.key names (hydrodynamics.Nr), '
+                                       f'got {shown(raw)}')
+    if len(set(raw)) != len(raw):
+        raise mf.error('coefficients', f'lists a coefficient twice: {shown(raw)}')
+    return ModelErrorDraw(percent, tuple(raw))
+
+
+def _metric_names(f: Fields, key: str, values: Sequence[Any]) -> tuple[str, ...]:
+    for v in values:
+        if v not in METRICS:
+            raise f.error(key, f'unknown metric {shown(v)}; known: {", ".join(METRICS)}')
+    return tuple(values)
+
+
+def _variants(f: Fields, cross: bool) -> tuple[Variant, ...]:
+    raw = f.raw('scenarios')
+    if not isinstance(raw, list) or not raw or not all(isinstance(s, str) for s in raw):
+        raise f.error('scenarios', f'must be a non-empty list of scenario names or files, got {shown(raw)}')
+    out: list[Variant] = []
+    for name in raw:
+        out.append(Variant(name))
+        if cross:
+            out += cross_variants(name)
+    return tuple(out)
+
+
+def cross_variants(scenario: str) -> list[Variant]:
+    """The scenario with one plane's controller swapped for another that fits: every controller
+    the registry lists for that plane whose own validation accepts this vehicle (its design
+    model, its joints, its inputs), with its default parameters."""
+    from auv_config.controllers import CONTROLLERS
+
+    base = load_scenario(scenario)
+    assert base.gnc is not None
+    out = []
+    for plane, own in base.gnc.controllers.items():
+        for name in CONTROLLERS:
+            if plane not in CONTROLLERS[name].planes or name == own.type:
+                continue
+            variant = Variant(scenario, (plane, name))
+            try:
+                load_scenario(scenario, sets=variant.sets)
+            except ConfigError:
+                continue              # does not fit this vehicle
+            out.append(variant)
+    return out
+
+
+def parse_spec(data: Any, where: str) -> CampaignSpec:
+    """Validate a spec mapping."""
+    f = Fields(data, where)
+    f.only(('name', 'description', 'scenarios', 'cross', 'seas', 'seeds', 'grid', 'model_error', 'wall_budget',
+            'duration', 'headline', 'thresholds', 'table'))
+    name = f.string('name')
+    if not NAME.fullmatch(name):
+        raise f.error('name', f'must be letters, digits, _ . - (at most 64, not starting with . or -), '
+                              f'got {shown(name)}')
+    cross = f.boolean('cross', False)
+    seas_raw = f.raw('seas', ['calm'])
+    if not isinstance(seas_raw, list) or not seas_raw or not all(isinstance(s, str) for s in seas_raw):
+        raise f.error('seas', f'must be a non-empty list of sea names, got {shown(seas_raw)}')
+    headline = f.raw('headline', list(DEFAULT_HEADLINE))
+    if not isinstance(headline, list) or not headline:
+        raise f.error('headline', f'must be a non-empty list of metric names, got {shown(headline)}')
+    tf = f.sub('thresholds', {})
+    thresholds = {str(k): tf.number(k) for k in _metric_names(f, 'thresholds', list(tf.data))}
+    table_f = f.sub('table', dict(DEFAULT_TABLE))
+    table_f.only(PLANES)
+    table = {plane: table_f.string(plane) for plane in table_f.data}
+    _metric_names(f, 'table', list(table.values()))
+    spec = CampaignSpec(
+        name=name,
+        description=f.string('description', ''),
+        variants=_variants(f, cross),
+        seas=tuple(seas_raw),
+        seeds=_seeds(f),
+        grid=_grid(f),
+        model_error=_model_error(f),
+        wall_budget=f.positive('wall_budget', 600.0, ceiling=86400.0),
+        duration=f.positive('duration') if f.has('duration') else None,
+        headline=_metric_names(f, 'headline', headline),
+        thresholds=thresholds,
+        cross=cross,
+        table=table,
+    )
+    if spec.size > MAX_RUNS:
+        raise f.error('seeds', f'the spec lists {spec.size} runs; at most {MAX_RUNS}')
+    _check_variants(spec, where)
+    return spec
+
+
+def run_sets(spec: CampaignSpec, variant: Variant, point: Mapping[str, Any],
+             factors: Mapping[str, float]) -> tuple[str, ...]:
+    """The ``--set`` arguments of one run: the variant's swap, the duration cut, the grid point and
+    the model-error factors."""
+    cut = (set_text('duration', spec.duration),) if spec.duration is not None else ()
+    return (*variant.sets, *cut, *(set_text(k, v) for k, v in point.items()),
+            *(set_text(f'model_error.{c}', f) for c, f in factors.items()))
+
+
+def _check_variants(spec: CampaignSpec, where: str) -> None:
+    """Load each distinct scenario variant once per sea and grid point, with the model error at
+    both ends of its range: the scenarios' own validation speaks for every field."""
+    corners: list[dict[str, float]] = [{}]
+    if spec.model_error is not None:
+        corners = [{c: 1.0 + sign * spec.model_error.percent / 100.0 for c in spec.model_error.coefficients}
+                   for sign in (-1.0, 1.0)]
+    for variant, sea, point, corner in itertools.product(spec.variants, spec.seas, spec.grid_points(), corners):
+        sets = run_sets(spec, variant, point, corner)
+        try:
+            load_scenario(variant.scenario, sea=sea, seed=spec.seeds[0], sets=sets)
+        except ConfigError as exc:
+            raise SpecError(f'{where}: scenario {variant.scenario} (sea {sea}'
+                            + (f', {", ".join(sets)}' if sets else '') + f'): {exc}') from exc
+
+
+def set_text(key: str, value: Any) -> str:
+    """``KEY=VALUE`` of a ``--set`` (JSON is YAML: the value reads back as it is)."""
+    return f'{key}={json.dumps(value)}'
+
+
+def report_settings(spec: CampaignSpec) -> dict[str, Any]:
+    """What the report needs of the spec (stored with the results, so they report alone)."""
+    return {'name': spec.name, 'description': spec.description, 'source': spec.source, 'cross': spec.cross,
+            'seas': list(spec.seas), 'headline': list(spec.headline), 'thresholds': dict(spec.thresholds),
+            'table': dict(spec.table)}
+
+
+def load_spec(name_or_path: str) -> CampaignSpec:
+    """Load and validate a campaign spec."""
+    path = spec_path(name_or_path)
+    spec = parse_spec(read_yaml(path, f'campaign {path.stem}'), f'campaign {path.stem}')
+    return replace(spec, source=str(path))

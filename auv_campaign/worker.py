@@ -1,0 +1,71 @@
+"""One campaign run on a worker: load the scenario as ``auv-sim run`` would with the run's
+``--set`` arguments, fly it headless (``auv_sim.headless``, the node graph's cores), and return
+its row. Whatever happens, a row comes back: a run that raises (a plant that diverged, a NaN
+state) is *failed* with the exception's text, one cut short by the mission (a silent sensor, a
+broach) is *aborted* with the reason, one that took longer than its wall budget is *over_budget*.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+import traceback
+from typing import Any
+
+import numpy as np
+
+from auv_analysis.tracking_metrics import tracking_metrics
+from auv_campaign.metrics import metrics_row
+from auv_campaign.runs import RunSpec
+from auv_config.scenario import load_scenario
+from auv_msgs_py.types import MODE_NAMES, Mode
+from auv_sim.headless import headless_metrics, run_headless
+
+#: outcomes of a run, in the order reports list them
+OUTCOMES = ('complete', 'aborted', 'over_budget', 'failed')
+
+
+def _identity(run: RunSpec, campaign: str) -> dict[str, Any]:
+    return {
+        'run_id': run.run_id, 'campaign': campaign, 'scenario': run.scenario, 'sea': run.sea, 'seed': run.seed,
+        'swap': f'{run.swap[0]}:{run.swap[1]}' if run.swap is not None else '',
+        'sets': json.dumps(list(run.sets)), 'parameters': json.dumps(dict(run.parameters)),
+        'model_error': json.dumps(dict(run.factors)),
+        **{f'param.{k}': v for k, v in run.parameters.items()},
+        **{f'error.{k}': v for k, v in run.factors.items()},
+    }
+
+
+def execute(run: RunSpec, campaign: str) -> dict[str, Any]:
+    """Fly ``run`` and return its row (never raises for a run that goes wrong)."""
+    row = _identity(run, campaign)
+    start = time.monotonic()
+    try:
+        scenario = load_scenario(run.scenario, sea=run.sea, seed=run.seed, sets=run.sets)
+        gnc = scenario.gnc
+        row['vehicle'] = scenario.vehicle.name
+        for plane in ('heading', 'depth', 'speed'):
+            row[f'{plane}_controller'] = gnc.controllers[plane].type if gnc and plane in gnc.controllers else ''
+        res = run_headless(scenario, wall_budget=run.wall_budget)
+        wall = time.monotonic() - start
+        sim = float(res.t[-1] - res.t[0]) if len(res.t) else 0.0
+        row.update(wall_time=wall, sim_time=sim, real_time_factor=sim / wall if wall > 0 else math.nan)
+        if res.over_budget:
+            row.update(outcome='over_budget', reason=f'over its wall budget of {run.wall_budget:g} s '
+                                                     f'after {sim:.1f} s of sim time')
+        elif res.complete:
+            row.update(outcome='complete', reason='')
+        else:
+            row.update(outcome='aborted', reason=res.aborted or 'the mission did not complete within its duration')
+        g = res.guidance
+        if gnc is not None and g is not None and len(g.waypoint) > 1:
+            m = len(g.waypoint)
+            tracked = (tracking_metrics(res.t[:m], res.x[:m, 6:8], g.reference, {}, None)
+                       if np.any(g.mode == MODE_NAMES.index(Mode.TRACK)) else None)
+            row.update(metrics_row(headless_metrics(res, scenario), tracked, gnc.route.route, res.limiter,
+                                   scenario.vehicle.actuator_names))
+    except Exception as exc:   # a run's failure is a row, not the campaign's end
+        row.update(outcome='failed', reason=f'{type(exc).__name__}: {exc}', traceback=traceback.format_exc(),
+                   wall_time=time.monotonic() - start)
+    return row
