@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,6 +32,7 @@ from auv_campaign.worker import OUTCOMES
 
 #: runs listed as the worst of each group
 WORST = 3
+NUMBER = re.compile(r'[-+]?\d+(\.\d+)?')
 
 
 @dataclass(frozen=True)
@@ -95,27 +97,34 @@ def _worst(group: Group, metric: str) -> list[Mapping[str, Any]]:
     return sorted(group.rows, key=badness, reverse=True)[:WORST]
 
 
-def cross_table(rows: Sequence[Mapping[str, Any]], table: Mapping[str, str], seas: Sequence[str]) -> list[str]:
-    """Markdown lines of the controller × vehicle table (cells: median / p95 of the plane's metric)."""
-    cells: dict[tuple[str, str, str, str], dict[str, list[float]]] = {}
+def _finite(row: Mapping[str, Any], metric: str) -> bool:
+    v = row.get(metric)
+    return v is not None and math.isfinite(v)
+
+
+def cross_table(rows: Sequence[Mapping[str, Any]], table: Mapping[str, Sequence[str]],
+                seas: Sequence[str]) -> list[str]:
+    """Markdown lines of the controller × vehicle table. Cells: median / p95 of the plane's metric
+    (the first of its ``table`` list that the row's runs have) across seeds, and how many of the
+    runs completed when not all did."""
+    cells: dict[tuple[str, str, str, str], list[Mapping[str, Any]]] = {}
     for r in rows:
         planes = [r['swap'].split(':')[0]] if r.get('swap') else [p for p in table if r.get(f'{p}_controller')]
         for plane in planes:
             controller = r['swap'].split(':')[1] if r.get('swap') else r[f'{plane}_controller']
-            key = (controller, plane, r.get('vehicle') or '?', r['scenario'])
-            v = r.get(table[plane])
-            cells.setdefault(key, {}).setdefault(r['sea'], [])
-            if v is not None and math.isfinite(v):
-                cells[key][r['sea']].append(v)
+            cells.setdefault((controller, plane, r.get('vehicle') or '?', r['scenario']), []).append(r)
     lines = ['| controller (plane) | vehicle | scenario | metric | ' + ' | '.join(seas) + ' |',
              '|---|---|---|---|' + '---|' * len(seas)]
-    for (controller, plane, vehicle, scenario), by_sea in sorted(cells.items()):
-        metric = table[plane]
+    for (controller, plane, vehicle, scenario), runs in sorted(cells.items()):
+        metric = next((m for m in table[plane] if any(_finite(r, m) for r in runs)), table[plane][0])
         out = []
         for sea in seas:
-            v = np.array(by_sea.get(sea, []))
-            out.append(f'{_fmt(float(np.median(v)), metric)} / {_fmt(float(np.percentile(v, 95)), metric)}'
-                       if len(v) else '–')
+            here = [r for r in runs if r['sea'] == sea]
+            v = np.array([r[metric] for r in here if _finite(r, metric)])
+            done = sum(r.get('outcome') == 'complete' for r in here)
+            cell = (f'{_fmt(float(np.median(v)), metric)} / {_fmt(float(np.percentile(v, 95)), metric)}'
+                    if len(v) else '–')
+            out.append(cell + (f' ({done}/{len(here)} complete)' if done < len(here) else ''))
         unit = METRICS[metric].unit
         lines.append(f'| {controller} ({plane}) | {vehicle} | {scenario} | {metric}{f" ({unit})" if unit else ""} | '
                      + ' | '.join(out) + ' |')
@@ -170,7 +179,9 @@ def campaign_report(results: Path, out: Path | None = None, fmt: str = 'png') ->
                      + ' | '.join(_stats(g.values(m), m) for m in headline) + ' |')
     if spec.get('cross'):
         lines += ['', '## Controller × vehicle', '', 'Cells: median / 95th percentile of the plane\'s metric across '
-                  'seeds; a row is a controller on a plane of a vehicle, the other planes keep the scenario\'s own.',
+                  'seeds (of every run that has it: an aborted run counts with what it flew), and how many runs '
+                  'completed where not all did; a row is a controller on a plane of a vehicle, the other planes '
+                  'keep the scenario\'s own.',
                   '', *cross_table(rows, spec['table'], spec['seas'])]
     lines += ['', f'## Worst runs (by {headline[0]})', '']
     for g in groups:
@@ -185,8 +196,9 @@ def campaign_report(results: Path, out: Path | None = None, fmt: str = 'png') ->
     problems = [r for r in rows if r.get('outcome') != 'complete']
     if problems:
         reasons: dict[str, int] = {}
-        for r in problems:
-            key = f'{r.get("outcome")}: {(r.get("reason") or "").splitlines()[0][:160]}'
+        for r in problems:   # numbers elided: one line per kind of reason
+            reason = NUMBER.sub('…', (r.get('reason') or '').splitlines()[0][:160] if r.get('reason') else '')
+            key = f'{r.get("outcome")}: {reason}'
             reasons[key] = reasons.get(key, 0) + 1
         lines += ['## Runs that did not complete', '',
                   *(f'* {n}× {k}' for k, n in sorted(reasons.items(), key=lambda kv: -kv[1])), '']

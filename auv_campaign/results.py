@@ -61,6 +61,14 @@ class ResultStore:
         self._next = 0
         self.merge()
         self.done = self._done_ids()
+        if self.done and (pq.read_schema(self.path).metadata or {}).get(SPEC_KEY) != self._meta[SPEC_KEY]:
+            self._write(read_results(self.path))   # the spec's report settings changed: the file says so
+
+    def _write(self, table: pa.Table) -> None:
+        """Replace ``results.parquet`` atomically, with the spec's report settings."""
+        tmp = self.path.with_suffix('.tmp')
+        pq.write_table(table.replace_schema_metadata(self._meta), tmp)
+        os.replace(tmp, self.path)
 
     def _done_ids(self) -> set[str]:
         if not self.path.exists():
@@ -99,9 +107,7 @@ class ResultStore:
         tables += [read_results(p) for p in parts]
         rows = [r for t in tables for r in t.to_pylist()]
         newest = {r['run_id']: r for r in rows}
-        tmp = self.path.with_suffix('.tmp')
-        pq.write_table(_table(newest.values()).replace_schema_metadata(self._meta), tmp)
-        os.replace(tmp, self.path)
+        self._write(_table(newest.values()))
         for p in parts:
             p.unlink()
         self.parts.rmdir()

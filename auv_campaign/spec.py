@@ -16,7 +16,7 @@ wall_budget: 300      # s of wall time a run may take before it is recorded as o
 duration: 600         # optional: s of sim time each run is cut to
 headline: [cte_rms_long, cte_max_long, depth_error_rms, mission_time, saturation_rate]
 thresholds: {cte_rms_long: 1.0}             # a run passes when every listed metric is <= its bound
-table: {heading: cte_rms_long, depth: depth_error_rms, speed: cruise_speed_rms}   # cross table cells
+table: {heading: [cte_rms_long, tracking_error_rms]}   # cross-table cells: the first metric a row has
 ```
 
 The run list is the product scenarios (× cross variants) × seas × grid × seeds. Every distinct
@@ -48,7 +48,9 @@ MAX_RUNS = 1_000_000
 #: the most model-error percentage (a factor stays within ``auv_config.model_error.FACTOR``)
 PERCENT_MAX = 100.0 * (FACTOR[1] - 1.0)
 DEFAULT_HEADLINE = ('cte_rms_long', 'cte_max_long', 'depth_error_rms', 'mission_time', 'saturation_rate')
-DEFAULT_TABLE = {'heading': 'cte_rms_long', 'depth': 'depth_error_rms', 'speed': 'cruise_speed_rms'}
+#: plane → the metrics of its cross-table cells, the first one a row's runs have (a route or a trajectory)
+DEFAULT_TABLE = {'heading': ('cte_rms_long', 'tracking_error_rms'), 'depth': ('depth_error_rms',),
+                 'speed': ('cruise_speed_rms',)}
 
 
 @dataclass(frozen=True)
@@ -89,7 +91,7 @@ class CampaignSpec:
     headline: tuple[str, ...]
     thresholds: Mapping[str, float]
     cross: bool = False
-    table: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_TABLE))
+    table: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: dict(DEFAULT_TABLE))
     source: str = ''
 
     def grid_points(self) -> list[dict[str, Any]]:
@@ -225,10 +227,14 @@ def parse_spec(data: Any, where: str) -> CampaignSpec:
         raise f.error('headline', f'must be a non-empty list of metric names, got {shown(headline)}')
     tf = f.sub('thresholds', {})
     thresholds = {str(k): tf.number(k) for k in _metric_names(f, 'thresholds', list(tf.data))}
-    table_f = f.sub('table', dict(DEFAULT_TABLE))
+    table_f = f.sub('table', {})
     table_f.only(PLANES)
-    table = {plane: table_f.string(plane) for plane in table_f.data}
-    _metric_names(f, 'table', list(table.values()))
+    table = dict(DEFAULT_TABLE)
+    for plane, names in table_f.data.items():
+        names = [names] if isinstance(names, str) else names
+        if not isinstance(names, list) or not names:
+            raise table_f.error(plane, f'must be a metric name or a non-empty list of them, got {shown(names)}')
+        table[plane] = _metric_names(table_f, plane, names)
     spec = CampaignSpec(
         name=name,
         description=f.string('description', ''),
@@ -284,7 +290,7 @@ def report_settings(spec: CampaignSpec) -> dict[str, Any]:
     """What the report needs of the spec (stored with the results, so they report alone)."""
     return {'name': spec.name, 'description': spec.description, 'source': spec.source, 'cross': spec.cross,
             'seas': list(spec.seas), 'headline': list(spec.headline), 'thresholds': dict(spec.thresholds),
-            'table': dict(spec.table)}
+            'table': {plane: list(names) for plane, names in spec.table.items()}}
 
 
 def load_spec(name_or_path: str) -> CampaignSpec:

@@ -1,7 +1,9 @@
 """Fast readers of the message types the nodes and the analysis decode most (Odometry,
 JointState, DiagnosticArray, and the sensors' Imu, TwistWithCovarianceStamped, FluidPressure)
 straight from little-endian CDR (OMG CDR as ROS 2 writes it: a
-4-byte encapsulation header, then fields aligned to their size relative to the data start).
+4-byte encapsulation header, then fields aligned to their size relative to the data start), and
+the writer the nodes build their hot-path messages with (``Writer``: no message object, no
+conversion into rclpy's C structure, no serializer: ``messages.*_cdr``).
 
 A general deserializer (rclpy's, rosbags') builds every nested message object; these read
 only the fields that are kept, ~20x faster for an Odometry. Anything unexpected (big-endian
@@ -12,6 +14,7 @@ to the general deserializer.
 from __future__ import annotations
 
 import struct
+from collections.abc import Sequence
 
 _U32 = struct.Struct('<I')
 _STAMP = struct.Struct('<iI')
@@ -148,3 +151,86 @@ def diagnostic_values(raw: bytes | memoryview) -> tuple[int, dict[str, str]]:
             key = None
         off = end
     return t, values
+
+
+# --- writing ------------------------------------------------------------------------------------
+_ENCAPSULATION = b'\x00\x01\x00\x00'   # plain little-endian CDR, no options
+_NS = 1_000_000_000
+#: diagnostic_msgs/DiagnosticStatus levels
+OK, WARN, ERROR = 0, 1, 2
+
+
+class Writer:
+    """A little-endian CDR message being written field by field, in the order of its definition
+    (each field aligned to its size relative to the data start, padding zeroed), as Fast-CDR
+    writes it: ``data()`` is a serialized message that rclpy publishes as is (``publish(bytes)``)
+    and any CDR reader reads back. Methods return the writer, so a message reads as one chain."""
+
+    __slots__ = ('_b',)
+
+    def __init__(self) -> None:
+        self._b = bytearray(_ENCAPSULATION)
+
+    def _align(self, size: int) -> None:
+        pad = -(len(self._b) - 4) % size
+        if pad:
+            self._b += bytes(pad)
+
+    def time(self, t_ns: int) -> Writer:
+        """A builtin_interfaces/Time of integer nanoseconds."""
+        self._align(4)
+        self._b += _STAMP.pack(t_ns // _NS, t_ns % _NS)
+        return self
+
+    def header(self, t_ns: int, frame_id: str) -> Writer:
+        """A std_msgs/Header."""
+        return self.time(t_ns).string(frame_id)
+
+    def string(self, text: str) -> Writer:
+        """A string (its length with the NUL, its UTF-8 bytes, the NUL)."""
+        data = text.encode()
+        self._align(4)
+        self._b += _U32.pack(len(data) + 1)
+        self._b += data
+        self._b.append(0)
+        return self
+
+    def octet(self, value: int) -> Writer:
+        """A byte (uint8, octet)."""
+        self._b.append(value)
+        return self
+
+    def length(self, n: int) -> Writer:
+        """The element count of a sequence (the elements follow)."""
+        self._align(4)
+        self._b += _U32.pack(n)
+        return self
+
+    def doubles(self, values: Sequence[float]) -> Writer:
+        """float64 fields or a fixed-size float64 array, in order."""
+        self._align(8)
+        self._b += struct.pack(f'<{len(values)}d', *values)
+        return self
+
+    def double_sequence(self, values: Sequence[float]) -> Writer:
+        """A float64[] (its length, then its elements)."""
+        self.length(len(values))
+        return self.doubles(values) if values else self
+
+    def string_sequence(self, texts: Sequence[str]) -> Writer:
+        """A string[]."""
+        self.length(len(texts))
+        for text in texts:
+            self.string(text)
+        return self
+
+    def key_values(self, pairs: Sequence[tuple[str, str]]) -> Writer:
+        """A diagnostic_msgs/KeyValue[]."""
+        self.length(len(pairs))
+        for key, value in pairs:
+            self.string(key).string(value)
+        return self
+
+    def data(self) -> bytes:
+        """The serialized message, encapsulation header first."""
+        return bytes(self._b)

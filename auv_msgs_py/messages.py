@@ -3,7 +3,11 @@ frame change goes through ``frames``. The ROS-free parsers are in ``auv_msgs_py.
 
 Builders take core quantities (NED/FRD, SI, rad, time in integer nanoseconds) and return
 ROS messages in ENU/FLU; parsers do the reverse and return None for a message carrying
-NaN or inf, which callers count and drop.
+NaN or inf, which callers count and drop. The messages of every lockstep step are written as
+serialized CDR (``*_cdr``, ``cdr.Writer``), which the nodes publish as is: building an
+Odometry that way takes ~3 µs against ~30 µs for the message object, its conversion and
+serialization. The message object of each (``odometry``, …) is that CDR read back, so both
+forms are one definition.
 """
 
 from __future__ import annotations
@@ -15,12 +19,13 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point, PoseStamped, TwistWithCovarianceStamped, Vector3Stamped
 from nav_msgs.msg import Odometry, Path
+from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure, Imu, JointState
 from std_msgs.msg import Header
 from visualization_msgs.msg import Marker, MarkerArray
 
-from auv_msgs_py import frames
+from auv_msgs_py import cdr, frames
 from auv_msgs_py.parse import (
     GUIDANCE_KEYS,
     LEG_KEYS,
@@ -43,103 +48,116 @@ from auv_msgs_py.types import (
     SlidingState,
 )
 
+_ZERO36 = (0.0,) * 36
+
 
 def stamp(t_ns: int) -> Time:
     """builtin_interfaces/Time of an integer nanosecond time."""
     return Time(sec=t_ns // NS, nanosec=t_ns % NS)
 
 
+def clock_cdr(t_ns: int) -> bytes:
+    """rosgraph_msgs/Clock at t, serialized."""
+    return cdr.Writer().time(t_ns).data()
+
+
 def clock(t_ns: int) -> Clock:
     """rosgraph_msgs/Clock at t."""
-    return Clock(clock=stamp(t_ns))
+    return deserialize_message(clock_cdr(t_ns), Clock)
+
+
+def odometry_cdr(t_ns: int, x: Sequence[float], child_frame: str = frames.BASE_FRAME,
+                 frame: str = frames.MAP_FRAME, covariance: Sequence[float] | None = None) -> bytes:
+    """Odometry of the 12-state x = [u v w p q r N E D φ θ ψ] (NED/FRD) in ENU/FLU, serialized;
+    ``covariance`` the pose's (zero if None), the twist's zero."""
+    pose = (*frames.ned_to_enu((x[6], x[7], x[8])), *frames.attitude_ned_to_quaternion_enu(x[9], x[10], x[11]))
+    twist = (*frames.frd_to_flu((x[0], x[1], x[2])), *frames.frd_to_flu((x[3], x[4], x[5])))
+    return (cdr.Writer().header(t_ns, frame).string(child_frame)
+            .doubles(pose).doubles(_ZERO36 if covariance is None else covariance).doubles(twist).doubles(_ZERO36)
+            .data())
 
 
 def odometry(t_ns: int, x: Sequence[float], child_frame: str = frames.BASE_FRAME,
              frame: str = frames.MAP_FRAME, covariance: Sequence[float] | None = None) -> Odometry:
-    """Odometry of the 12-state x = [u v w p q r N E D φ θ ψ] (NED/FRD) in ENU/FLU."""
-    msg = Odometry()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frame
-    msg.child_frame_id = child_frame
-    p = msg.pose.pose.position
-    p.x, p.y, p.z = frames.ned_to_enu((x[6], x[7], x[8]))
-    o = msg.pose.pose.orientation
-    o.x, o.y, o.z, o.w = frames.attitude_ned_to_quaternion_enu(x[9], x[10], x[11])
-    lin = msg.twist.twist.linear
-    lin.x, lin.y, lin.z = frames.frd_to_flu((x[0], x[1], x[2]))
-    ang = msg.twist.twist.angular
-    ang.x, ang.y, ang.z = frames.frd_to_flu((x[3], x[4], x[5]))
-    if covariance is not None:
-        msg.pose.covariance = [float(c) for c in covariance]
-    return msg
+    """``odometry_cdr`` as a message."""
+    return deserialize_message(odometry_cdr(t_ns, x, child_frame, frame, covariance), Odometry)
+
+
+def imu_cdr(t_ns: int, attitude: Sequence[float], rates: Sequence[float], specific_force: Sequence[float],
+            attitude_var: float, rate_var: float, accel_var: float) -> bytes:
+    """sensor_msgs/Imu in base_link (FLU) from marine attitude, FRD rates and specific force, serialized."""
+    return (cdr.Writer().header(t_ns, frames.BASE_FRAME)
+            .doubles(frames.attitude_ned_to_quaternion_enu(*attitude)).doubles(_diag3(attitude_var))
+            .doubles(frames.frd_to_flu(tuple(rates))).doubles(_diag3(rate_var))  # type: ignore[arg-type]
+            .doubles(frames.frd_to_flu(tuple(specific_force))).doubles(_diag3(accel_var))  # type: ignore[arg-type]
+            .data())
 
 
 def imu(t_ns: int, attitude: Sequence[float], rates: Sequence[float], specific_force: Sequence[float],
         attitude_var: float, rate_var: float, accel_var: float) -> Imu:
-    """sensor_msgs/Imu in base_link (FLU) from marine attitude, FRD rates and specific force."""
-    msg = Imu()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.BASE_FRAME
-    o = msg.orientation
-    o.x, o.y, o.z, o.w = frames.attitude_ned_to_quaternion_enu(*attitude)
-    a = msg.angular_velocity
-    a.x, a.y, a.z = frames.frd_to_flu(tuple(rates))  # type: ignore[arg-type]
-    f = msg.linear_acceleration
-    f.x, f.y, f.z = frames.frd_to_flu(tuple(specific_force))  # type: ignore[arg-type]
-    msg.orientation_covariance = _diag3(attitude_var)
-    msg.angular_velocity_covariance = _diag3(rate_var)
-    msg.linear_acceleration_covariance = _diag3(accel_var)
-    return msg
+    """``imu_cdr`` as a message."""
+    return deserialize_message(imu_cdr(t_ns, attitude, rates, specific_force, attitude_var, rate_var, accel_var),
+                               Imu)
 
 
-def dvl(t_ns: int, velocity: Sequence[float], var: float) -> TwistWithCovarianceStamped:
-    """Bottom-lock DVL velocity (FRD in, FLU out) as TwistWithCovarianceStamped."""
-    msg = TwistWithCovarianceStamped()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.BASE_FRAME
-    lin = msg.twist.twist.linear
-    lin.x, lin.y, lin.z = frames.frd_to_flu(tuple(velocity))  # type: ignore[arg-type]
+def dvl_cdr(t_ns: int, velocity: Sequence[float], var: float) -> bytes:
+    """Bottom-lock DVL velocity (FRD in, FLU out) as TwistWithCovarianceStamped, serialized."""
     cov = [0.0] * 36
     for i in range(3):
         cov[7 * i] = var
-    msg.twist.covariance = cov
-    return msg
+    return (cdr.Writer().header(t_ns, frames.BASE_FRAME)
+            .doubles((*frames.frd_to_flu(tuple(velocity)), 0.0, 0.0, 0.0)).doubles(cov)  # type: ignore[arg-type]
+            .data())
+
+
+def dvl(t_ns: int, velocity: Sequence[float], var: float) -> TwistWithCovarianceStamped:
+    """``dvl_cdr`` as a message."""
+    return deserialize_message(dvl_cdr(t_ns, velocity, var), TwistWithCovarianceStamped)
+
+
+def depth_cdr(t_ns: int, pressure: float, var: float) -> bytes:
+    """Absolute pressure at the depth sensor, Pa, serialized."""
+    return cdr.Writer().header(t_ns, frames.BASE_FRAME).doubles((pressure, var)).data()
 
 
 def depth(t_ns: int, pressure: float, var: float) -> FluidPressure:
-    """Absolute pressure at the depth sensor, Pa."""
-    msg = FluidPressure()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.BASE_FRAME
-    msg.fluid_pressure = pressure
-    msg.variance = var
-    return msg
+    """``depth_cdr`` as a message."""
+    return deserialize_message(depth_cdr(t_ns, pressure, var), FluidPressure)
+
+
+def current_cdr(t_ns: int, velocity_ned: Sequence[float]) -> bytes:
+    """Water velocity at the vehicle, in the ENU map frame (Vector3Stamped), serialized."""
+    return cdr.Writer().header(t_ns, frames.MAP_FRAME).doubles(frames.ned_to_enu(tuple(velocity_ned))).data()  # type: ignore[arg-type]
 
 
 def current(t_ns: int, velocity_ned: Sequence[float]) -> Vector3Stamped:
-    """Water velocity at the vehicle, in the ENU map frame."""
-    msg = Vector3Stamped()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.MAP_FRAME
-    msg.vector.x, msg.vector.y, msg.vector.z = frames.ned_to_enu(tuple(velocity_ned))  # type: ignore[arg-type]
-    return msg
+    """``current_cdr`` as a message."""
+    return deserialize_message(current_cdr(t_ns, velocity_ned), Vector3Stamped)
 
 
-def joint_state(t_ns: int, names: Sequence[str], fields: Sequence[str], values: Sequence[float]) -> JointState:
-    """Actuator command/state: each joint's value in the JointState field of its quantity
+def float64_cdr(value: float) -> bytes:
+    """std_msgs/Float64, serialized."""
+    return cdr.Writer().doubles((value,)).data()
+
+
+def joint_state_cdr(t_ns: int, names: Sequence[str], fields: Sequence[str], values: Sequence[float]) -> bytes:
+    """Actuator command/state, serialized: each joint's value in the JointState field of its quantity
     (``auv_msgs_py.joints``: a fin's angle in ``position``, a thruster's rad/s in ``velocity``
     or its force in ``effort``, …), 0.0 in the other two.
 
     position, velocity and effort are filled for every joint: rosbags' CDR reader rejects the
     padding Fast-CDR writes after empty trailing arrays.
     """
-    msg = JointState()
-    msg.header.stamp = stamp(t_ns)
-    msg.name = list(names)
-    msg.position = [v if f == 'position' else 0.0 for v, f in zip(values, fields, strict=True)]
-    msg.velocity = [v if f == 'velocity' else 0.0 for v, f in zip(values, fields, strict=True)]
-    msg.effort = [v if f == 'effort' else 0.0 for v, f in zip(values, fields, strict=True)]
-    return msg
+    return (cdr.Writer().header(t_ns, '').string_sequence(names)
+            .double_sequence([v if f == 'position' else 0.0 for v, f in zip(values, fields, strict=True)])
+            .double_sequence([v if f == 'velocity' else 0.0 for v, f in zip(values, fields, strict=True)])
+            .double_sequence([v if f == 'effort' else 0.0 for v, f in zip(values, fields, strict=True)])
+            .data())
+
+
+def joint_state(t_ns: int, names: Sequence[str], fields: Sequence[str], values: Sequence[float]) -> JointState:
+    """``joint_state_cdr`` as a message."""
+    return deserialize_message(joint_state_cdr(t_ns, names, fields, values), JointState)
 
 
 def command_from_joint_state(msg: JointState, names: Sequence[str], fields: Sequence[str],
@@ -167,74 +185,71 @@ def _diag3(var: float) -> list[float]:
     return [var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, var]
 
 
-def guidance_state(t_ns: int, g: GuidanceOutput) -> DiagnosticArray:
-    """/guidance/state: one DiagnosticStatus 'guidance' whose values carry ``g`` exactly
+def _diagnostic_array_cdr(t_ns: int, frame: str, level: int, name: str, message: str,
+                          values: Sequence[tuple[str, str]]) -> bytes:
+    """A DiagnosticArray of one status (hardware_id ``auv_gnc``), serialized."""
+    return (cdr.Writer().header(t_ns, frame).length(1)
+            .octet(level).string(name).string(message).string('auv_gnc').key_values(values).data())
+
+
+def _exact(v: object) -> str:
+    """A value as diagnostic text: a float as its repr (the receiver parses back the same bits)."""
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def guidance_state_cdr(t_ns: int, g: GuidanceOutput) -> bytes:
+    """/guidance/state, serialized: one DiagnosticStatus 'guidance' whose values carry ``g`` exactly
     (floats as repr, so the receiver parses back the same bits); the optional references (pitch,
     speed, the reference's velocity and acceleration) only where the law gives them (not NaN:
     the parser reads a missing one as NaN)."""
-    msg = DiagnosticArray()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.MAP_FRAME
     values = (g.waypoint, g.mode.value, g.cross_track_error, g.path_heading, g.heading_error,
               g.desired_heading, g.distance_to_go, g.reference[0], g.reference[1], g.along_track, g.depth,
               g.depth_rate, g.desired_pitch, g.desired_speed, *g.reference_velocity, *g.reference_acceleration)
-    st = DiagnosticStatus(level=DiagnosticStatus.OK, name='guidance', message=g.mode.value, hardware_id='auv_gnc')
-    st.values = [KeyValue(key=k, value=repr(v) if isinstance(v, float) else str(v))
-                 for k, v in zip(GUIDANCE_KEYS, values, strict=True)
-                 if not (k in OPTIONAL_GUIDANCE_KEYS and math.isnan(v))]
-    msg.status = [st]
-    return msg
+    return _diagnostic_array_cdr(t_ns, frames.MAP_FRAME, cdr.OK, 'guidance', g.mode.value,
+                                 [(k, _exact(v)) for k, v in zip(GUIDANCE_KEYS, values, strict=True)
+                                  if not (k in OPTIONAL_GUIDANCE_KEYS and math.isnan(v))])
+
+
+def guidance_state(t_ns: int, g: GuidanceOutput) -> DiagnosticArray:
+    """``guidance_state_cdr`` as a message."""
+    return deserialize_message(guidance_state_cdr(t_ns, g), DiagnosticArray)
+
+
+def leg_state_cdr(t_ns: int, leg: Leg) -> bytes:
+    """/guidance/leg, serialized: one DiagnosticStatus 'leg' with the active segment and the
+    along-track distance at its start (floats as repr: the guidance parses back the same bits)."""
+    s = leg.segment
+    values = (leg.index, *s.start, *s.end, s.length, s.heading, leg.along_start)
+    return _diagnostic_array_cdr(t_ns, frames.MAP_NED_FRAME, cdr.OK, 'leg', f'leg {leg.index}',
+                                 [(k, _exact(v)) for k, v in zip(LEG_KEYS, values, strict=True)])
 
 
 def leg_state(t_ns: int, leg: Leg) -> DiagnosticArray:
-    """/guidance/leg: one DiagnosticStatus 'leg' with the active segment and the along-track
-    distance at its start (floats as repr: the guidance parses back the same bits)."""
-    msg = DiagnosticArray()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.MAP_NED_FRAME
-    s = leg.segment
-    values = (leg.index, *s.start, *s.end, s.length, s.heading, leg.along_start)
-    st = DiagnosticStatus(level=DiagnosticStatus.OK, name='leg', message=f'leg {leg.index}', hardware_id='auv_gnc')
-    st.values = [KeyValue(key=k, value=repr(v) if isinstance(v, float) else str(v))
-                 for k, v in zip(LEG_KEYS, values, strict=True)]
-    msg.status = [st]
-    return msg
+    """``leg_state_cdr`` as a message."""
+    return deserialize_message(leg_state_cdr(t_ns, leg), DiagnosticArray)
 
 
-def sliding_state(t_ns: int, plane: str, s: SlidingState) -> DiagnosticArray:
-    """/control/<plane>/state: one DiagnosticStatus ``plane`` with σ, φ, the equivalent
-    command (rad) and feasibility (floats as repr: exact); level WARN when infeasible."""
-    msg = DiagnosticArray()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.BASE_FRD_FRAME
-    st = DiagnosticStatus(level=DiagnosticStatus.OK if s.feasible else DiagnosticStatus.WARN, name=plane,
-                          message='sliding' if s.feasible else 'limits bind', hardware_id='auv_gnc')
-    st.values = [KeyValue(key=k, value=repr(v) if isinstance(v, float) else str(v))
-                 for k, v in zip(SLIDING_KEYS, (s.sigma, s.phi, s.equivalent, s.feasible), strict=True)]
+def controller_state_cdr(t_ns: int, plane: str, s: SlidingState | AdaptiveState) -> bytes:
+    """/control/<plane>/state, serialized: one DiagnosticStatus ``plane``. A sliding-mode law's σ,
+    φ, equivalent command (rad) and feasibility, and its ``mode`` if it has one (floats as repr:
+    exact; level WARN when infeasible); an adaptive law's errors ``e1``, ``e2``, … and estimates
+    ``a1``, ``a2``, … and ``active``."""
+    if isinstance(s, AdaptiveState):
+        values = [*((f'e{i}', repr(float(v))) for i, v in enumerate(s.errors, start=1)),
+                  *((f'a{i}', repr(float(v))) for i, v in enumerate(s.estimates, start=1)),
+                  ('active', str(s.active))]
+        return _diagnostic_array_cdr(t_ns, frames.BASE_FRD_FRAME, cdr.OK, plane,
+                                     'adapting' if s.active else 'holding', values)
+    values = [(k, _exact(v)) for k, v in zip(SLIDING_KEYS, (s.sigma, s.phi, s.equivalent, s.feasible), strict=True)]
     if s.mode:
-        st.values.append(KeyValue(key='mode', value=s.mode))
-    msg.status = [st]
-    return msg
-
-
-def adaptive_state(t_ns: int, plane: str, s: AdaptiveState) -> DiagnosticArray:
-    """/control/<plane>/state of an adaptive law: one DiagnosticStatus ``plane`` with its errors
-    ``e1``, ``e2``, … and estimates ``a1``, ``a2``, … (floats as repr: exact) and ``active``."""
-    msg = DiagnosticArray()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.BASE_FRD_FRAME
-    st = DiagnosticStatus(level=DiagnosticStatus.OK, name=plane, message='adapting' if s.active else 'holding',
-                          hardware_id='auv_gnc')
-    st.values = [*(KeyValue(key=f'e{i}', value=repr(float(v))) for i, v in enumerate(s.errors, start=1)),
-                 *(KeyValue(key=f'a{i}', value=repr(float(v))) for i, v in enumerate(s.estimates, start=1)),
-                 KeyValue(key='active', value=str(s.active))]
-    msg.status = [st]
-    return msg
+        values.append(('mode', s.mode))
+    return _diagnostic_array_cdr(t_ns, frames.BASE_FRD_FRAME, cdr.OK if s.feasible else cdr.WARN, plane,
+                                 'sliding' if s.feasible else 'limits bind', values)
 
 
 def controller_state(t_ns: int, plane: str, s: SlidingState | AdaptiveState) -> DiagnosticArray:
-    """/control/<plane>/state of whichever diagnostics a law gives."""
-    return adaptive_state(t_ns, plane, s) if isinstance(s, AdaptiveState) else sliding_state(t_ns, plane, s)
+    """``controller_state_cdr`` as a message."""
+    return deserialize_message(controller_state_cdr(t_ns, plane, s), DiagnosticArray)
 
 
 def obstacle_markers(t_ns: int, obstacles: Sequence[Obstacle]) -> MarkerArray:
@@ -263,16 +278,15 @@ def obstacle_markers(t_ns: int, obstacles: Sequence[Obstacle]) -> MarkerArray:
     return MarkerArray(markers=markers)
 
 
+def pose_stamped_cdr(t_ns: int, north: float, east: float, down: float, heading_ned: float) -> bytes:
+    """A map-frame (ENU) pose at a NED point with a level orientation of NED heading ψ, serialized."""
+    return (cdr.Writer().header(t_ns, frames.MAP_FRAME).doubles(frames.ned_to_enu((north, east, down)))
+            .doubles(frames.attitude_ned_to_quaternion_enu(0.0, 0.0, heading_ned)).data())
+
+
 def pose_stamped(t_ns: int, north: float, east: float, down: float, heading_ned: float) -> PoseStamped:
-    """A map-frame (ENU) pose at a NED point with a level orientation of NED heading ψ."""
-    msg = PoseStamped()
-    msg.header.stamp = stamp(t_ns)
-    msg.header.frame_id = frames.MAP_FRAME
-    p = msg.pose.position
-    p.x, p.y, p.z = frames.ned_to_enu((north, east, down))
-    o = msg.pose.orientation
-    o.x, o.y, o.z, o.w = frames.attitude_ned_to_quaternion_enu(0.0, 0.0, heading_ned)
-    return msg
+    """``pose_stamped_cdr`` as a message."""
+    return deserialize_message(pose_stamped_cdr(t_ns, north, east, down, heading_ned), PoseStamped)
 
 
 def path(t_ns: int, waypoints: Sequence[tuple[float, float]], down: float) -> Path:
@@ -289,11 +303,10 @@ def path(t_ns: int, waypoints: Sequence[tuple[float, float]], down: float) -> Pa
     return msg
 
 
-def reading(t_ns: int, value: ImuReading | DvlReading | DepthReading, variances: Sequence[float]
-            ) -> Imu | TwistWithCovarianceStamped | FluidPressure:
-    """The sensor message of a reading (its noise variances in the covariance fields)."""
+def reading_cdr(t_ns: int, value: ImuReading | DvlReading | DepthReading, variances: Sequence[float]) -> bytes:
+    """The sensor message of a reading (its noise variances in the covariance fields), serialized."""
     if isinstance(value, ImuReading):
-        return imu(t_ns, value.attitude, value.rates, value.specific_force, *variances)
+        return imu_cdr(t_ns, value.attitude, value.rates, value.specific_force, *variances)
     if isinstance(value, DvlReading):
-        return dvl(t_ns, value.velocity, *variances)
-    return depth(t_ns, value.pressure, *variances)
+        return dvl_cdr(t_ns, value.velocity, *variances)
+    return depth_cdr(t_ns, value.pressure, *variances)

@@ -1,9 +1,11 @@
 """What every auv_gnc node shares: scenario parameters, the start-up barrier, the run loop.
 
 A node is built with ``(context, overrides)`` so that the launcher can put all of them in
-one process on one executor (``--in-process``) or each in its own (``ros2 run``). Signals
-are ours (rclpy's handler is off) so that a node can flush its publishers and the recorder
-can finalise its bag before the context goes down.
+its own process on one executor (``--in-process``), several in a node process of their own
+(``--compose``: ``run_nodes``) or each in its own (``ros2 run``: ``main_for``). Signals are
+ours (rclpy's handler is off) so that a node can flush its publishers and the recorder can
+finalise its bag before the context goes down; co-hosted nodes stop together, the recorder
+closing last.
 """
 
 from __future__ import annotations
@@ -29,12 +31,14 @@ from rclpy.parameter import Parameter
 from rclpy.publisher import Publisher
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
+from rclpy.task import Future
 from std_msgs.msg import String
 
 from auv_config.errors import ConfigError
 from auv_config.gnc import GncConfig
 from auv_config.scenario import Scenario, load_scenario
 from auv_msgs_py import topics as tp
+from auv_msgs_py.node_kinds import RECORDER
 from auv_msgs_py.qos import to_rclpy
 from auv_msgs_py.topics import Topic
 from auv_ros import graph
@@ -157,11 +161,20 @@ class ScenarioNode(Node):
     def close(self) -> None:
         """Release what the node holds (files); called once after spinning stops."""
 
-    def finish(self, timeout_s: float = 2.0) -> None:
-        """Before exit: wait until reliable subscribers have acknowledged what we sent."""
+    def taken(self) -> int:
+        """How many messages the node has taken so far, for a node that must take everything in
+        flight before it closes (the recorder); 0 for the others."""
+        return 0
+
+    def finish(self, deadline: float) -> None:
+        """Before exit: wait until reliable subscribers have acknowledged what we sent, until the
+        ``time.monotonic()`` deadline at most (a subscriber killed outright never acknowledges)."""
         for pub in self._contract_pubs.values():
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
             try:
-                pub.wait_for_all_acked(Duration(seconds=timeout_s))
+                pub.wait_for_all_acked(Duration(seconds=left))
             except Exception:
                 break
 
@@ -230,45 +243,114 @@ class LauncherWatch:
         return self.reason is not None
 
 
-def spin_nodes(executor: EventsExecutor, nodes: Sequence[ScenarioNode], until: Callable[[], bool]) -> None:
-    """Spin until ``until()`` holds or the context shuts down."""
+def spin_until(executor: EventsExecutor, node: Node, until: Callable[[], bool], period_s: float = 0.1) -> None:
+    """Spin until ``until()`` holds, checked every ``period_s`` (between callbacks, never inside
+    one): in between, the executor runs one callback after the other without coming back to
+    Python (a ``spin_once`` per message and a check after each cost a tenth of a co-hosted
+    graph's time). A wall-clock timer of ``node`` ends each round: the timeout of
+    ``spin_until_future_complete`` is only looked at while no event is pending, so it alone
+    would never end a round of a busy lockstep loop."""
+    current = [Future()]
+
+    def tick() -> None:
+        if not current[0].done():
+            current[0].set_result(True)
+
+    timer = node.create_timer(period_s, tick, clock=Clock(clock_type=STEADY))
     try:
         while not until():
-            executor.spin_once(timeout_sec=0.1)
+            current[0] = Future()
+            executor.spin_until_future_complete(current[0], timeout_sec=period_s)
+    finally:
+        node.destroy_timer(timer)
+
+
+def spin_nodes(executor: EventsExecutor, nodes: Sequence[ScenarioNode], until: Callable[[], bool]) -> None:
+    """Spin until ``until()`` holds (``spin_until``) or the context shuts down."""
+    try:
+        spin_until(executor, nodes[0], until)
     except ExternalShutdownException:
         pass
+
+
+def drain(executor: EventsExecutor, count: Callable[[], int], quiet_s: float = 0.1, limit_s: float = 2.0) -> None:
+    """Spin until ``count()`` (messages a node has taken) has not grown for ``quiet_s``: what was
+    in flight to it is in; at most ``limit_s``."""
+    deadline = time.monotonic() + limit_s
+    settled, last = time.monotonic() + quiet_s, count()
+    while time.monotonic() < min(deadline, settled):
+        executor.spin_once(timeout_sec=0.02)
+        if count() != last:
+            last, settled = count(), time.monotonic() + quiet_s
+
+
+def stop_nodes(nodes: Sequence[ScenarioNode], reason: str | None, timeout_s: float = 2.0) -> None:
+    """Stop co-hosted nodes: each told why (``on_stop``, when there is a reason), then each
+    waiting until reliable subscribers have acknowledged what it sent (``finish``), all of them
+    within ``timeout_s``."""
+    for node in nodes:
+        if reason:
+            node.on_stop(reason)
+    deadline = time.monotonic() + timeout_s
+    for node in nodes:
+        node.finish(deadline)
+
+
+def close_nodes(executor: EventsExecutor, nodes: Sequence[ScenarioNode]) -> None:
+    """Close co-hosted nodes, the recorder last: it first takes what is still in flight to it (its
+    own process's last messages, or those it had not taken yet when its signal came)."""
+    for node in nodes:
+        if node.kind != RECORDER:
+            node.close()
+    for node in nodes:
+        if node.kind == RECORDER:
+            try:
+                drain(executor, node.taken)
+            finally:   # a callback of another node that raises again must not leave the bag open
+                node.close()
+
+
+def run_nodes(factories: Sequence[type[ScenarioNode]], args: Sequence[str] | None = None) -> int:
+    """Run one node of each of ``factories`` in this process on one EventsExecutor until a signal
+    comes or its launcher is gone, then stop and close them in order (``stop_nodes``,
+    ``close_nodes``). Co-hosted nodes share one Context, so the messages between them never leave
+    the process (Fast DDS delivers them within the participant: no transport, no other thread).
+    Exit status: 0, or 2 for a scenario a node refuses (a ConfigError)."""
+    argv = list(sys.argv if args is None else args)
+    context = Context()
+    rclpy.init(args=argv, context=context, signal_handler_options=SignalHandlerOptions.NO)
+    nodes: list[ScenarioNode] = []
+    with StopSignals() as signals:
+        launcher = LauncherWatch(os.environ.get(LAUNCHER_PID, ''))
+        executor = EventsExecutor(context=context)
+        try:
+            for factory in factories:
+                try:
+                    nodes.append(factory(context))
+                except ConfigError as exc:
+                    print(f'{factory.kind}: {exc}', file=sys.stderr)
+                    return 2
+                executor.add_node(nodes[-1])
+            spin_nodes(executor, nodes, lambda: signals.received is not None or launcher.gone()
+                       or any(n.done for n in nodes))
+            reason = signals.name or launcher.reason
+            for node in nodes if reason else ():
+                node.get_logger().info(f'stopping: {reason}')
+            stop_nodes(nodes, reason)
+        finally:
+            close_nodes(executor, nodes)
+            executor.shutdown()
+            for node in nodes:
+                node.destroy_node()
+            if context.ok():
+                rclpy.shutdown(context=context)
+    return 0
 
 
 def main_for(factory: type[ScenarioNode]) -> Callable[[Sequence[str] | None], int]:
     """A console-script ``main`` running one node of ``factory`` in its own process."""
 
     def main(args: Sequence[str] | None = None) -> int:
-        argv = list(sys.argv if args is None else args)
-        context = Context()
-        rclpy.init(args=argv, context=context, signal_handler_options=SignalHandlerOptions.NO)
-        with StopSignals() as signals:
-            launcher = LauncherWatch(os.environ.get(LAUNCHER_PID, ''))
-            try:
-                node = factory(context)
-            except ConfigError as exc:
-                print(f'{factory.kind}: {exc}', file=sys.stderr)
-                rclpy.shutdown(context=context)
-                return 2
-            executor = EventsExecutor(context=context)
-            executor.add_node(node)
-            try:
-                spin_nodes(executor, [node], lambda: signals.received is not None or launcher.gone() or node.done)
-                reason = signals.name or launcher.reason
-                if reason:
-                    node.get_logger().info(f'stopping: {reason}')
-                    node.on_stop(reason)
-                node.finish()
-            finally:
-                node.close()
-                executor.shutdown()
-                node.destroy_node()
-                if context.ok():
-                    rclpy.shutdown(context=context)
-        return 0
+        return run_nodes((factory,), args)
 
     return main

@@ -42,6 +42,9 @@ def _parser() -> argparse.ArgumentParser:
     where = run.add_mutually_exclusive_group()
     where.add_argument('--in-process', action='store_true', help='all nodes in this process')
     where.add_argument('--headless', action='store_true', help='the cores without ROS (no bag)')
+    run.add_argument('--compose', action='append', metavar='GROUP',
+                     help='multi-process: nodes sharing one process and executor, comma-separated kinds or a group '
+                          '(all, loop, gnc; none: every node alone); repeatable (default: all)')
     run.add_argument('--quiet', action='store_true', help='no progress lines')
     run.add_argument('--analyze', action='store_true', help='analyse the bag at the end (BAG/analysis/)')
     sub.add_parser('list', help='list scenarios')
@@ -175,13 +178,15 @@ def _run_headless(scenario: Scenario) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.compose and (args.headless or args.in_process):
+        raise LaunchError('--compose: only for a multi-process run (not with --in-process or --headless)')
     if args.headless and (args.bag is not None or args.analyze):
         raise LaunchError('--headless records no bag: drop --bag/--analyze, or run the node graph')
     scenario = load_scenario(args.scenario, sea=args.sea, seed=args.seed, mode=args.mode, sets=args.sets)
     if args.headless:
         return _run_headless(scenario)
     from auv_bag.recover import bag_state
-    from auv_sim.launcher import RunOptions, check_bag_target, run_in_process, run_multi_process
+    from auv_sim.launcher import DEFAULT_COMPOSE, RunOptions, check_bag_target, run_in_process, run_multi_process
 
     if args.bag == '':
         raise LaunchError("--bag: must name a new directory, got ''")
@@ -189,7 +194,8 @@ def _run(args: argparse.Namespace) -> int:
     check_bag_target(bag)
     ref = Path(args.scenario)
     opts = RunOptions(str(ref.absolute()) if ref.is_file() else args.scenario, args.sea, args.seed, args.mode, bag,
-                      args.in_process, quiet=args.quiet, sets=tuple(args.sets))
+                      args.in_process, quiet=args.quiet, sets=tuple(args.sets),
+                      compose=tuple(args.compose) if args.compose else DEFAULT_COMPOSE)
     how = 'in-process' if args.in_process else 'multi-process'
     print(f'running {scenario.name} (sea {scenario.sea.name}, seed {scenario.seed}, {args.mode}, {how})',
           flush=True)

@@ -1,17 +1,20 @@
 """Our launcher (launch/launch_testing are not on PyPI): start a scenario's node graph,
 watch it, stop it in order, summarise.
 
-Multi-process (default): every node in its own process — ``ros2 run auv_gnc <node>`` when a
-ROS 2 install provides the package, else ``python -c`` calling the kind's entry function
-(``auv_msgs_py.node_kinds``) — with parameters from the scenario, a ROS_DOMAIN_ID leased for
-the run's life (``auv_ros.domains``: concurrent runs never share one) and localhost-only
-discovery. In-process: the same node classes on one EventsExecutor in this process. A
-monitor node follows /mission/status and /sim/plant_status (the plant's own steps and sim
-time); the run ends on mission complete/aborted, the plant's time limit or stall, a node
-dying, a wall-clock stall, or SIGINT/SIGTERM/SIGHUP to the launcher. Whatever ends it, nodes
-are stopped with SIGINT, the recorder last so it sees everything, and stragglers are killed:
-no orphan is left. Every node also watches its launcher (``AUV_SIM_LAUNCHER_PID``) and stops
-by itself, the recorder finalising its bag, if the launcher is killed outright.
+Multi-process (default): node processes — a node alone (``ros2 run auv_gnc <node>`` when a
+ROS 2 install provides the package, else ``python -c`` calling the kind's entry function,
+``auv_msgs_py.node_kinds``) or a composed group of nodes on one executor (``--compose``,
+``auv_ros.registry.run_kinds``; by default the lockstep loop in one process and the recorder
+in another, ``DEFAULT_COMPOSE`` says why) — with parameters from the scenario, a ROS_DOMAIN_ID
+leased for the run's life (``auv_ros.domains``: concurrent runs never share one) and
+localhost-only discovery. In-process: the same node classes on one EventsExecutor in this
+process. A monitor node follows /mission/status and /sim/plant_status (the plant's own steps
+and sim time); the run ends on mission complete/aborted, the plant's time limit or stall, a
+node dying, a wall-clock stall, or SIGINT/SIGTERM/SIGHUP to the launcher. Whatever ends it,
+node processes are stopped with SIGINT, the recorder's last so it sees everything (within a
+process the recorder closes last too), and stragglers are killed: no orphan is left. Every
+node also watches its launcher (``AUV_SIM_LAUNCHER_PID``) and stops by itself, the recorder
+finalising its bag, if the launcher is killed outright.
 """
 
 from __future__ import annotations
@@ -23,17 +26,19 @@ import signal
 import subprocess
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
+from std_msgs.msg import String
 
 from auv_config.scenario import Scenario
 from auv_msgs_py import parse as mp
@@ -41,10 +46,40 @@ from auv_msgs_py import topics as tp
 from auv_msgs_py.node_kinds import KINDS, RECORDER
 from auv_msgs_py.qos import to_rclpy
 from auv_ros.domains import lease_domain
-from auv_ros.runtime import LAUNCHER_PID, StopSignals
+from auv_ros.runtime import LAUNCHER_PID, StopSignals, close_nodes, spin_until, stop_nodes
 from auv_sim.errors import LaunchError
 
 STOP_ORDER_LAST = RECORDER
+#: the launcher's node (``Monitor``)
+MONITOR = 'auv_sim_monitor'
+#: named groups of ``--compose`` (each taken as far as the scenario has its nodes)
+GROUPS: dict[str, tuple[str, ...]] = {
+    'none': (),   # every node in a process of its own
+    # the vehicle's computer: every node between the sensors and the actuators
+    'gnc': ('navigator', 'waypoint_switcher', 'guidance', 'heading_controller', 'depth_controller',
+            'speed_controller', 'open_loop', 'limiter'),
+}
+GROUPS['loop'] = ('plant', 'obstacles', *GROUPS['gnc'])   # every node but the recorder
+GROUPS['all'] = tuple(KINDS)
+#: The default grouping: every node of the graph in one process on one executor, supervised by
+#: the launcher from its own (``--compose none``: one process per node, as before).
+#:
+#: A message that leaves a process costs its sender the shared-memory push and the wake-up of
+#: the receiver's transport thread, and the receiver a second wake-up for its executor: ~120 µs
+#: a hop on two cores and ~130 µs of CPU, against ~9 µs within one process, where co-hosted
+#: nodes share one Context and Fast DDS hands a message to the reader within the publish call
+#: (``runtime.run_nodes``). One process per node pays that on the six hops of every step in a
+#: row and on ~30 deliveries a step in all: the S-route runs at 12-16x real time, the processes
+#: spending 5 ms of CPU a step. With the loop in one process and the recorder in another
+#: (``--compose loop``) only the recorder's ~17 copies a step leave the loop, and yet they cost
+#: the two processes ~1.5 ms of CPU a step, more than all the nodes' own work: 21-31x. All in
+#: one process needs ~1.1 ms of CPU a step and one core: 37-43x (``bench/bench_graph.py``
+#: prints the layouts side by side). The isolation it gives up is the recorder's: a node killed
+#: outright takes the recorder with it, and the bag must then be reindexed (``auv-sim bag
+#: reindex``; a node's exception still closes the bag); a frozen node freezes the plant too, so
+#: the launcher's wall-clock stall, not the plant's step timeout, ends such a run. ``--compose
+#: none`` keeps those single-node behaviours, ``--compose loop`` the recorder's.
+DEFAULT_COMPOSE: tuple[str, ...] = ('all',)
 
 
 @dataclass(frozen=True)
@@ -61,6 +96,9 @@ class RunOptions:
     stall_timeout: float = 60.0
     quiet: bool = False
     sets: tuple[str, ...] = ()     # --set KEY=VALUE, applied by every node as by the launcher
+    #: multi-process: the groups of nodes that share a process (``--compose``), each a group name
+    #: of ``GROUPS`` or comma-separated node kinds; every other node runs in a process of its own
+    compose: tuple[str, ...] = DEFAULT_COMPOSE
 
 
 @dataclass
@@ -98,8 +136,10 @@ def node_parameters(kind: str, opts: RunOptions, scenario: Scenario) -> dict[str
     params: dict[str, Any] = {'scenario': opts.scenario_ref, 'mode': opts.mode, 'seed': scenario.seed,
                               'sea': opts.sea or '',   # '' the scenario's own (it may be inline)
                               'set': json.dumps(list(opts.sets))}
-    if kind == 'recorder':
+    if kind == RECORDER:
         params['bag'] = str(opts.bag)
+    if kind == 'plant':   # every other node, and the launcher's monitor
+        params['wait_for'] = [*(n for n in scenario.nodes if n != kind), MONITOR]
     return params
 
 
@@ -116,14 +156,59 @@ def _ros_arg(value: Any) -> str:
 
 def node_command(kind: str, params: dict[str, Any]) -> list[str]:
     """The command line starting one node: `ros2 run` if available, else its entry function."""
-    ros_args = ['--ros-args']
-    for k, v in params.items():
-        ros_args += ['-p', f'{k}:={_ros_arg(v)}']
+    ros_args = _ros_args(params)
     if shutil.which('ros2') and _ros2_has_package():
         return ['ros2', 'run', 'auv_gnc', kind, *ros_args]
     table = KINDS[kind]
     stub = f'import sys; from {table.module} import {table.main}; sys.exit({table.main}())'
     return [sys.executable, '-c', stub, *ros_args]
+
+
+def group_command(group: Sequence[str], opts: RunOptions, scenario: Scenario) -> list[str]:
+    """The command line starting the process of ``group``: one node's (``node_command``), or
+    several nodes on one executor (``auv_ros.registry.run_kinds``) with the parameters of all of
+    them (each node reads the ones it declares)."""
+    if len(group) == 1:
+        return node_command(group[0], node_parameters(group[0], opts, scenario))
+    params = {k: v for kind in group for k, v in node_parameters(kind, opts, scenario).items()}
+    stub = f'import sys; from auv_ros.registry import run_kinds; sys.exit(run_kinds({list(group)!r}))'
+    return [sys.executable, '-c', stub, *_ros_args(params)]
+
+
+def _ros_args(params: dict[str, Any]) -> list[str]:
+    out = ['--ros-args']
+    for k, v in params.items():
+        out += ['-p', f'{k}:={_ros_arg(v)}']
+    return out
+
+
+def process_groups(nodes: Sequence[str], compose: Sequence[str]) -> list[tuple[str, ...]]:
+    """The processes of a multi-process run: each group of ``compose`` (a name of ``GROUPS``, its
+    kinds that the scenario has, or comma-separated kinds, each of the scenario's nodes), then
+    every node in no group alone, in the scenario's order. A LaunchError for an unknown name or
+    kind, a kind the scenario does not run, or a node in two groups."""
+    groups: list[tuple[str, ...]] = []
+    for spec in compose:
+        if spec in GROUPS:
+            group = tuple(k for k in nodes if k in GROUPS[spec])
+        else:
+            group = tuple(k.strip() for k in spec.split(','))
+            unknown = [k for k in group if k not in nodes]
+            if unknown:
+                raise LaunchError(f'--compose {spec}: {", ".join(unknown)} is not a node of this scenario '
+                                  f'({", ".join(nodes)}) nor a group ({", ".join(GROUPS)})')
+        taken = [k for k in group if any(k in g for g in groups)]
+        if taken or len(set(group)) < len(group):
+            raise LaunchError(f'--compose {spec}: a node may be in one group only ({", ".join(taken or group)})')
+        if group:
+            groups.append(group)
+    grouped = {k for g in groups for k in g}
+    return groups + [(k,) for k in nodes if k not in grouped]
+
+
+def group_label(group: Sequence[str]) -> str:
+    """A process's name in messages and its log's (``<bag>/logs/<label>.log``): its kinds joined by '+'."""
+    return '+'.join(group)
 
 
 def _ros2_has_package() -> bool:
@@ -135,10 +220,13 @@ def _ros2_has_package() -> bool:
 
 
 class Monitor(Node):
-    """Follows the run from the launcher's side."""
+    """Follows the run from the launcher's side. It takes part in the start-up barrier: the plant
+    waits for its announcement on /sim/ready too (``node_parameters``), so that the launcher
+    follows the run from its first step however fast the nodes find each other (co-hosted nodes
+    are matched long before another process is)."""
 
     def __init__(self, context: Context) -> None:
-        super().__init__('auv_sim_monitor', context=context)
+        super().__init__(MONITOR, context=context)
         self.sim_time = 0.0
         self.mission: dict[str, str] = {}
         self.plant: dict[str, str] = {}
@@ -148,6 +236,15 @@ class Monitor(Node):
             self.create_subscription(DiagnosticStatus, topic.name, self._setter(attr), to_rclpy(topic.qos))
         self._plant_sub = self.create_subscription(DiagnosticStatus, tp.PLANT_STATUS.name, self._on_plant,
                                                    to_rclpy(tp.PLANT_STATUS.qos))
+        self._ready_pub = self.create_publisher(String, tp.GRAPH_READY.name, to_rclpy(tp.GRAPH_READY.qos))
+        self._announcer = self.create_timer(0.02, self._announce, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def _announce(self) -> None:
+        """Announced on every tick until the plant steps, as the nodes do (``ScenarioNode._check_ready``)."""
+        if self.plant.get('state', 'waiting') != 'waiting':
+            self._announcer.cancel()
+            return
+        self._ready_pub.publish(String(data=MONITOR))
 
     def await_plant(self, executor: EventsExecutor, timeout: float) -> None:
         """Spin until this monitor is matched to the plant's status publisher (or ``timeout`` s)."""
@@ -257,23 +354,19 @@ def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdou
             progress = Progress(scenario.duration, out, opts.quiet)
             start = time.monotonic()
             outcome = None
-            while outcome is None:
-                executor.spin_once(timeout_sec=0.1)
+
+            def over() -> bool:
+                nonlocal outcome
                 progress.update(monitor.sim_time)
                 outcome = watch.check(executor)
+                return outcome is not None
+
+            spin_until(executor, monitor, over)
             wall = time.monotonic() - start
-            for node in nodes:
-                node.on_stop(outcome[0])
-            for node in nodes:
-                node.finish()
-            # drain what is in flight to the recorder before closing it
-            deadline = time.monotonic() + 0.5
-            while time.monotonic() < deadline:
-                executor.spin_once(timeout_sec=0.05)
+            stop_nodes(nodes, outcome[0])
             return _result(outcome, monitor, wall, opts.bag, signals, lease.domain_id)
         finally:
-            for node in nodes:
-                node.close()
+            close_nodes(executor, nodes)
             executor.shutdown()
             for node in nodes:
                 node.destroy_node()
@@ -281,16 +374,17 @@ def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdou
 
 
 def _died(procs: dict[str, subprocess.Popen[bytes]], log_dir: Path) -> str | None:
-    """Why the run is over if a node process has exited."""
-    for kind, proc in procs.items():
+    """Why the run is over if a node process has exited (``procs`` by ``group_label``)."""
+    for label, proc in procs.items():
         if proc.poll() is not None:
-            tail = (log_dir / f'{kind}.log').read_text(errors='replace').strip().splitlines()[-5:]
-            return f'node {kind!r} died (exit {proc.returncode}): ' + ' | '.join(tail)
+            tail = (log_dir / f'{label}.log').read_text(errors='replace').strip().splitlines()[-5:]
+            return f'node {label!r} died (exit {proc.returncode}): ' + ' | '.join(tail)
     return None
 
 
 def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout) -> RunResult:
-    """Every node in its own process, supervised."""
+    """Every node in its own process, or in the process of its group (``opts.compose``), supervised."""
+    groups = process_groups(scenario.nodes, opts.compose)
     with lease_domain() as lease, StopSignals() as signals:
         env = isolated_env(lease.domain_id)
         log_dir = opts.bag / 'logs'
@@ -304,14 +398,15 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
         monitor = Monitor(context)
         executor.add_node(monitor)
         try:
-            for kind in scenario.nodes:
+            for group in groups:
                 if signals.received is not None:
                     break
-                log = (log_dir / f'{kind}.log').open('wb')
+                label = group_label(group)
+                log = (log_dir / f'{label}.log').open('wb')
                 logs.append(log)
                 # the nodes inherit the domain lease: it is not leased again while any of them lives
-                procs[kind] = subprocess.Popen(
-                    node_command(kind, node_parameters(kind, opts, scenario)),
+                procs[label] = subprocess.Popen(
+                    group_command(group, opts, scenario),
                     env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
                     pass_fds=(lease.fileno(),),
                 )
@@ -343,11 +438,11 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
 
 def stop_processes(procs: dict[str, subprocess.Popen[bytes]], spin: Callable[[], None] | None = None,
                    timeout: float = 15.0) -> None:
-    """SIGINT every running node (SIGCONT first: a stopped one must see it), the recorder last,
-    calling ``spin`` while waiting; kill what does not exit in time. Idempotent."""
-    order = [k for k in procs if k != STOP_ORDER_LAST] + [k for k in procs if k == STOP_ORDER_LAST]
-    groups = (order[:-1], order[-1:]) if order and order[-1] == STOP_ORDER_LAST else (order, [])
-    for group in groups:
+    """SIGINT every running node process (SIGCONT first: a stopped one must see it), the one with
+    the recorder last, calling ``spin`` while waiting; kill what does not exit in time. Idempotent.
+    ``procs`` by ``group_label``."""
+    first = [k for k in procs if STOP_ORDER_LAST not in k.split('+')]
+    for group in (first, [k for k in procs if k not in first]):
         running = [procs[k] for k in group if procs[k].poll() is None]
         for proc in running:
             for sig in (signal.SIGCONT, signal.SIGINT):

@@ -1,23 +1,24 @@
 """Node-graph real-time factor (sim s per wall s) in lockstep: multi-process and in-process.
 
-Targets: multi-process ≥ 20x, in-process ≥ 50x at the default rates (20 Hz lockstep).
-The multi-process figure is for the whole launcher run, start-up included. The in-process
-run also samples its resident set size: flat memory means the same RSS a quarter of the
-way through the run as at its end (the recorder's chunk buffer is bounded).
+Targets: the S-route multi-process ≥ 20x, the turning circle in-process ≥ 50x, at the default
+rates (20 Hz lockstep). The S-route runs four ways in one go, so that the ratios hold on a
+noisy machine: one process per node (``--compose none``), the loop in one process and the
+recorder in another (``--compose loop``), the default grouping (every node in one process:
+``launcher.DEFAULT_COMPOSE``) and in-process; a multi-process figure is the launcher's (start-up
+of the node processes included, as the CLI prints it). The in-process turning circle also
+samples its resident set size: flat memory means the same RSS a quarter of the way through the
+run as at its end (the recorder's chunk buffer is bounded).
 """
 
 from __future__ import annotations
 
 import os
-import subprocess
-import sys
 import tempfile
 import threading
-import time
 from pathlib import Path
 
 from auv_config.scenario import load_scenario
-from auv_sim.launcher import RunOptions, run_in_process
+from auv_sim.launcher import DEFAULT_COMPOSE, RunOptions, RunResult, run_in_process, run_multi_process
 
 
 def _rss_mib() -> float:
@@ -30,26 +31,47 @@ def _sample_rss(samples: list[float], done: threading.Event) -> None:
         samples.append(_rss_mib())
 
 
+def _turning_circle_in_process(tmp: Path) -> None:
+    sc = load_scenario('turning_circle')
+    samples: list[float] = []
+    done = threading.Event()
+    sampler = threading.Thread(target=_sample_rss, args=(samples, done))
+    sampler.start()
+    res = run_in_process(sc, RunOptions('turning_circle', None, None, 'lockstep', tmp / 'tc', True, quiet=True))
+    done.set()
+    sampler.join()
+    print(f'in-process    lockstep turning_circle: {res.real_time_factor:6.1f}x real time '
+          f'({res.sim_time:.0f} s sim, stepping only); RSS {samples[len(samples) // 4]:.1f} MiB at 1/4, '
+          f'{samples[-1]:.1f} MiB at the end')
+
+
+def _s_route(tmp: Path) -> None:
+    name = 'gao2012_s_route'
+    sc = load_scenario(name, sea='calm')
+    layouts: dict[str, tuple[str, ...] | None] = {'one process per node': ('none',),
+                                                  'recorder apart (loop)': ('loop',),
+                                                  f'default ({", ".join(DEFAULT_COMPOSE)})': DEFAULT_COMPOSE,
+                                                  'in-process': None}
+    results: dict[str, RunResult] = {}
+    for i, (label, compose) in enumerate(layouts.items()):
+        bag = tmp / f'route{i}'
+        if compose is None:
+            results[label] = run_in_process(sc, RunOptions(name, 'calm', None, 'lockstep', bag, True, quiet=True))
+        else:
+            results[label] = run_multi_process(sc, RunOptions(name, 'calm', None, 'lockstep', bag, quiet=True,
+                                                              compose=compose))
+        assert results[label].ok, results[label].reason
+    base = next(iter(results.values())).real_time_factor
+    for label, res in results.items():
+        print(f'{name} calm, {label:24s}: {res.real_time_factor:6.1f}x real time '
+              f'({res.sim_time:.0f} s sim in {res.wall_time:.1f} s wall), {res.real_time_factor / base:4.2f}x '
+              f'one process per node')
+
+
 def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
-        sc = load_scenario('turning_circle')
-        samples: list[float] = []
-        done = threading.Event()
-        sampler = threading.Thread(target=_sample_rss, args=(samples, done))
-        sampler.start()
-        res = run_in_process(sc, RunOptions('turning_circle', None, None, 'lockstep', Path(tmp) / 'a', True,
-                                            quiet=True))
-        done.set()
-        sampler.join()
-        print(f'in-process    lockstep turning_circle: {res.real_time_factor:6.1f}x real time '
-              f'({res.sim_time:.0f} s sim, stepping only); RSS {samples[len(samples) // 4]:.1f} MiB at 1/4, '
-              f'{samples[-1]:.1f} MiB at the end')
-        start = time.monotonic()
-        subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'run', 'turning_circle', '--bag', str(Path(tmp) / 'b'),
-                        '--quiet'], check=True, capture_output=True)
-        wall = time.monotonic() - start
-        print(f'multi-process lockstep turning_circle: {sc.open_loop.duration / wall:6.1f}x real time '
-              f'({sc.open_loop.duration:.0f} s sim in {wall:.1f} s wall, start-up and shutdown included)')
+        _turning_circle_in_process(Path(tmp))
+        _s_route(Path(tmp))
 
 
 if __name__ == '__main__':

@@ -33,6 +33,14 @@ def wait_until(predicate: Callable[[], bool], timeout: float, what: str) -> None
         time.sleep(0.05)
 
 
+def cmdline(pid: int) -> str:
+    """The command line of process ``pid``, its arguments joined by spaces ('' once it is gone)."""
+    try:
+        return Path(f'/proc/{pid}/cmdline').read_bytes().replace(b'\0', b' ').decode(errors='replace')
+    except OSError:
+        return ''
+
+
 def processes_with(marker: str, module: str = '') -> list[int]:
     """Pids of live processes whose command line holds ``marker`` (and ``module``), this one excepted."""
     pids = []
@@ -40,11 +48,11 @@ def processes_with(marker: str, module: str = '') -> list[int]:
         if not entry.name.isdigit() or int(entry.name) == os.getpid():
             continue
         try:
-            cmdline = (entry / 'cmdline').read_bytes().replace(b'\0', b' ').decode(errors='replace')
             state = (entry / 'stat').read_text().rsplit(')', 1)[1].split()[0]
         except OSError:
             continue
-        if marker in cmdline and module in cmdline and state != 'Z':
+        command = cmdline(int(entry.name))
+        if marker in command and module in command and state != 'Z':
             pids.append(int(entry.name))
     return pids
 
@@ -59,8 +67,11 @@ class Run:
         self.out = ''
 
     def log(self, kind: str) -> str:
-        path = self.bag / 'logs' / f'{kind}.log'
-        return path.read_text(errors='replace') if path.is_file() else ''
+        """The log of the process running node ``kind``, alone (``<kind>.log``) or in a composed
+        group (``<kind>+<kind>….log``); '' before it exists."""
+        logs = self.bag / 'logs'
+        paths = [p for p in sorted(logs.glob('*.log')) if kind in p.stem.split('+')] if logs.is_dir() else []
+        return paths[0].read_text(errors='replace') if paths else ''
 
     def wait_stepping(self, timeout: float = 120.0) -> None:
         """Until the plant has started stepping (every node up)."""
@@ -74,9 +85,13 @@ class Run:
                    f'{size} bytes in the bag')
 
     def node_pid(self, kind: str) -> int:
-        pids = processes_with(str(self.scenario), NODE_MODULES[kind])
-        assert len(pids) == 1, pids
-        return pids[0]
+        """The pid of the process running node ``kind``: alone, or in a composed group (the
+        ``run_kinds([...])`` of its command line names it)."""
+        alone = processes_with(str(self.scenario), NODE_MODULES[kind])
+        grouped = [pid for pid in processes_with(str(self.scenario), 'run_kinds([')
+                   if repr(kind) in cmdline(pid).partition('run_kinds([')[2].partition(']')[0].split(', ')]
+        assert len(alone + grouped) == 1, (alone, grouped)
+        return (alone + grouped)[0]
 
     def signal(self, sig: int) -> None:
         self.proc.send_signal(sig)

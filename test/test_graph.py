@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 import time
@@ -10,18 +11,67 @@ from pathlib import Path
 import numpy as np
 import pytest
 import rclpy
-from launch_helpers import bag_truth, headless_truth
+from launch_helpers import TYPESTORE, bag_truth, headless_truth
 from nav_msgs.msg import Odometry
 from rclpy.context import Context
 from rclpy.experimental import EventsExecutor
+from rclpy.serialization import deserialize_message, serialize_message
 from rclpy.signals import SignalHandlerOptions
 
 from auv_config.scenario import load_scenario
+from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
+from auv_msgs_py import topics as tp
+from auv_msgs_py.mission import Segment
+from auv_msgs_py.types import (
+    AdaptiveState,
+    DepthReading,
+    DvlReading,
+    GuidanceOutput,
+    ImuReading,
+    Leg,
+    Mode,
+    SlidingState,
+)
 from auv_ros.registry import node_class
+from auv_ros.runtime import ros_type
 from auv_sim.launcher import RunOptions, run_in_process
 
 pytestmark = pytest.mark.graph
+_GUIDANCE = GuidanceOutput(waypoint=2, mode=Mode('los'), cross_track_error=-0.3, path_heading=0.2, heading_error=0.7,
+                           desired_heading=1.1, distance_to_go=42.0, reference=(3.0, -4.0), along_track=12.5, depth=6.0,
+                           depth_rate=0.01, desired_pitch=math.nan, desired_speed=1.5,
+                           reference_velocity=(math.nan, math.nan), reference_acceleration=(math.nan, math.nan))
+#: every message a node of the lockstep chain writes as CDR, with its topic
+_CDR_MESSAGES = [
+    (tp.TRUTH_ODOM, mm.odometry_cdr(1_250_000_000, [1.5, 0.1, -0.02, 0.01, -0.03, 0.2, 10.0, -5.0, 6.0, 0.05, -0.1,
+                                                    2.9])),
+    (tp.NAV_ODOM, mm.odometry_cdr(7, [0.0] * 11 + [4.0], covariance=[float(i) for i in range(36)])),
+    (tp.IMU, mm.reading_cdr(7, ImuReading((0.1, -0.2, 3.0), (0.01, 0.02, -0.03), (0.5, -0.1, 9.8)),
+                            (1e-6, 2e-6, 3e-6))),
+    (tp.DVL, mm.reading_cdr(7, DvlReading((1.5, -0.1, 0.02)), (1e-4,))),
+    (tp.DEPTH, mm.reading_cdr(7, DepthReading(161_325.0), (2500.0,))),
+    (tp.CLOCK, mm.clock_cdr(3_050_000_000)),
+    (tp.CURRENT, mm.current_cdr(7, (0.3, -0.1, 0.05))),
+    (tp.WAVE_ELEVATION, mm.float64_cdr(-0.25)),
+    (tp.ACTUATOR_COMMAND, mm.joint_state_cdr(7, ('rudder', 'propeller'), ('position', 'velocity'), (0.1, 125.0))),
+    (tp.GUIDANCE_STATE, mm.guidance_state_cdr(7, _GUIDANCE)),
+    (tp.GUIDANCE_LEG, mm.leg_state_cdr(7, Leg(3, Segment((275.0, 60.0), (275.0, 120.0), 60.0, 1.5708), 281.5))),
+    (tp.GUIDANCE_REFERENCE, mm.pose_stamped_cdr(7, 3.0, -4.0, 6.0, 1.1)),
+    (tp.HEADING_CONTROL_STATE, mm.controller_state_cdr(7, 'heading', SlidingState(0.1, 0.2, -0.3, False, 'los'))),
+    (tp.DEPTH_CONTROL_STATE, mm.controller_state_cdr(7, 'depth', AdaptiveState((0.1, -0.2), (1.0, 2.0, 3.0), True))),
+]
+
+
+@pytest.mark.parametrize(('topic', 'raw'), _CDR_MESSAGES, ids=[t.name for t, _ in _CDR_MESSAGES])
+def test_messages_written_as_cdr_are_what_rclpy_and_rosbags_read(topic: tp.Topic, raw: bytes) -> None:
+    """The nodes publish these bytes as they are: rclpy reads them, serializes the same message to
+    as many bytes (Fast-CDR leaves its padding unset: those bytes may differ), and rosbags, the
+    bag's reader, decodes both alike."""
+    msg = deserialize_message(raw, ros_type(topic))
+    again = serialize_message(msg)
+    assert len(again) == len(raw) and deserialize_message(again, ros_type(topic)) == msg
+    assert repr(TYPESTORE.deserialize_cdr(raw, topic.type)) == repr(TYPESTORE.deserialize_cdr(again, topic.type))
 
 
 def test_in_process_graph_equals_headless_and_records_everything(short_scenario, tmp_path: Path) -> None:

@@ -1,6 +1,8 @@
 """Fault injection on multi-process runs, as a user (or `timeout`, systemd, a CI runner) causes them:
 signals to the launcher, a killed launcher, a killed recorder, a stopped node, several graphs at once.
-Each: the expected outcome, exit code, a readable bag, and no process left behind."""
+Each: the expected outcome, exit code, a readable bag, and no process left behind. The runs use
+the default grouping (every node in one process) unless a fault needs a node in a process of its
+own (``--compose none``) or the recorder apart from the loop (``--compose loop``)."""
 
 from __future__ import annotations
 
@@ -86,26 +88,31 @@ def test_a_killed_launcher_takes_its_nodes_with_it(tmp_path: Path, run_factory) 
     assert len(bag_truth(run.bag)) > 0
 
 
-@pytest.mark.parametrize('kind', ['plant', 'open_loop', 'limiter'])
-def test_a_killed_node_ends_the_run_naming_it(tmp_path: Path, run_factory, kind: str) -> None:
-    run = run_factory(_turning_circle(tmp_path, 1200.0))
+@pytest.mark.parametrize(('kind', 'compose', 'process'), [
+    ('plant', 'none', 'plant'), ('open_loop', 'none', 'open_loop'), ('limiter', 'none', 'limiter'),
+    ('limiter', 'loop', 'plant+open_loop+limiter'),   # the loop's process goes with it, the recorder stays
+])
+def test_a_killed_node_ends_the_run_naming_it(tmp_path: Path, run_factory, kind: str, compose: str,
+                                               process: str) -> None:
+    run = run_factory(_turning_circle(tmp_path, 1200.0), 'bag', '--compose', compose)
     run.wait_stepping()
     subprocess.run(['kill', '-9', str(run.node_pid(kind))], check=True)
     assert run.finish() == 1, run.out
-    assert f"result      : FAILED (node '{kind}' died (exit -9)" in run.out
+    assert f"result      : FAILED (node '{process}' died (exit -9)" in run.out
     assert run.leftovers() == []
     assert bag_state(run.bag) == 'ok'                   # the recorder, stopped last, finalised it
 
 
-def test_a_killed_recorder_leaves_a_recoverable_bag(tmp_path: Path, run_factory) -> None:
-    run = run_factory(_turning_circle(tmp_path, 1200.0))
+@pytest.mark.parametrize(('compose', 'process'), [('loop', 'recorder'), ('all', 'plant+open_loop+limiter+recorder')])
+def test_a_killed_recorder_leaves_a_recoverable_bag(tmp_path: Path, run_factory, compose: str, process: str) -> None:
+    run = run_factory(_turning_circle(tmp_path, 1200.0), 'bag', '--compose', compose)
     run.wait_stepping()
     run.wait_recorded(3 << 20)
     recorder = run.node_pid('recorder')
     subprocess.run(['kill', '-9', str(recorder)], check=True)
     assert run.finish() == 1, run.out
     assert run.leftovers() == []
-    assert "node 'recorder' died (exit -9)" in run.out
+    assert f"node '{process}' died (exit -9)" in run.out
     assert f'DAMAGED: the recorder did not finalise it; recover with `auv-sim bag reindex {run.bag}`' in run.out
     with pytest.raises(Exception):   # noqa: B017 - rosbags raises its own error types
         AnyReader([run.bag]).open()
@@ -118,7 +125,7 @@ def test_a_killed_recorder_leaves_a_recoverable_bag(tmp_path: Path, run_factory)
 
 
 def test_a_briefly_stopped_node_costs_timed_out_steps_only(tmp_path: Path, run_factory) -> None:
-    run = run_factory(_turning_circle(tmp_path, 200.0, step_timeout=0.5))
+    run = run_factory(_turning_circle(tmp_path, 200.0, step_timeout=0.5), 'bag', '--compose', 'none')
     run.wait_stepping()
     limiter = run.node_pid('limiter')
     subprocess.run(['kill', '-STOP', str(limiter)], check=True)
@@ -131,7 +138,7 @@ def test_a_briefly_stopped_node_costs_timed_out_steps_only(tmp_path: Path, run_f
 
 
 def test_a_frozen_node_is_a_stall_that_ends_the_run(tmp_path: Path, run_factory) -> None:
-    run = run_factory(_turning_circle(tmp_path, 1200.0, step_timeout=0.2))
+    run = run_factory(_turning_circle(tmp_path, 1200.0, step_timeout=0.2), 'bag', '--compose', 'none')
     run.wait_stepping()
     subprocess.run(['kill', '-STOP', str(run.node_pid('limiter'))], check=True)
     assert run.finish() == 1, run.out

@@ -63,6 +63,9 @@ class RecorderNode(ScenarioNode):
 
         return on_message
 
+    def taken(self) -> int:
+        return self.bag.message_count
+
     def close(self) -> None:
         self.bag.close()
 

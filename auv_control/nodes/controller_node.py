@@ -41,9 +41,9 @@ class ControllerNode(SyncedNode):
 
     def on_inputs(self, t_ns: int, values: Sequence[Any]) -> None:
         out = self.law(*values)
-        self._cmd.publish(mm.joint_state(t_ns, self._joints, self._fields, [out.commands[j] for j in self._joints]))
+        self._cmd.publish(mm.joint_state_cdr(t_ns, self._joints, self._fields, [out.commands[j] for j in self._joints]))
         if out.diagnostics is not None:   # after the command: the limiter is waiting for that
-            self._state.publish(mm.controller_state(t_ns, self.plane, out.diagnostics))
+            self._state.publish(mm.controller_state_cdr(t_ns, self.plane, out.diagnostics))
 
 
 class HeadingControllerNode(ControllerNode):

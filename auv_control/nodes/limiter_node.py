@@ -71,7 +71,7 @@ class LimiterNode(ScenarioNode):
 
     def _answer(self, t_ns: int, command: list[float] | tuple[float, ...] | None) -> None:
         out = self.stage(t_ns / 1e9, command)
-        self._out.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fields, out))
+        self._out.publish(mm.joint_state_cdr(t_ns, self.joint_names, self.joint_fields, out))
         self._n += 1
         if self._n % STATUS_EVERY == 0:
             self._publish_status()

@@ -40,7 +40,7 @@ class OpenLoopNode(ScenarioNode):
             self._state = tp.COMPLETE
             self._status.publish(mm.status('mission', tp.COMPLETE, f'time table done at t = {t:.2f} s'))
             return
-        self._cmd.publish(mm.joint_state(t_ns, self.joint_names, self.joint_fields, self._table.command_at(t)))
+        self._cmd.publish(mm.joint_state_cdr(t_ns, self.joint_names, self.joint_fields, self._table.command_at(t)))
 
 
 NODE = OpenLoopNode

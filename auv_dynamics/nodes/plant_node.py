@@ -18,7 +18,7 @@ from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.context import Context
-from std_msgs.msg import Float64, String
+from std_msgs.msg import String
 
 from auv_config.world import world_config
 from auv_dynamics.errors import PlantHalt
@@ -95,17 +95,17 @@ class PlantNode(ScenarioNode):
         w = self.world
         t_ns = w.time_ns
         # the lockstep chain starts at the sensors (or the truth, for a truth navigator): first out
-        self._pub[tp.TRUTH_ODOM.name].publish(mm.odometry(t_ns, w.plant.view()))
+        self._pub[tp.TRUTH_ODOM.name].publish(mm.odometry_cdr(t_ns, w.plant.view()))
         for name, reading in w.sample_sensors().items():
             if name == OBSTACLES:
                 self._sensor_pub[name].publish(mm.obstacle_markers(t_ns, reading))
             elif reading is not None:
-                self._sensor_pub[name].publish(mm.reading(t_ns, reading, self._var[name]))
-        self._pub[tp.CLOCK.name].publish(mm.clock(t_ns))
-        self._pub[tp.CURRENT.name].publish(mm.current(t_ns, w.plant.current_ned))
-        self._pub[tp.WAVE_ELEVATION.name].publish(Float64(data=w.plant.wave_elevation()))
+                self._sensor_pub[name].publish(mm.reading_cdr(t_ns, reading, self._var[name]))
+        self._pub[tp.CLOCK.name].publish(mm.clock_cdr(t_ns))
+        self._pub[tp.CURRENT.name].publish(mm.current_cdr(t_ns, w.plant.current_ned))
+        self._pub[tp.WAVE_ELEVATION.name].publish(mm.float64_cdr(w.plant.wave_elevation()))
         self._pub[tp.ACTUATOR_STATE.name].publish(
-            mm.joint_state(t_ns, self.joint_names, self.joint_fields, w.plant.actuators.positions))
+            mm.joint_state_cdr(t_ns, self.joint_names, self.joint_fields, w.plant.actuators.positions))
         if w.k % STATUS_EVERY == 0:
             self._publish_status()
         self._deadline = self.steady.now().nanoseconds + self._timeout_ns

@@ -36,8 +36,8 @@ class GuidanceNode(SyncedNode):
 
     def on_inputs(self, t_ns: int, values: Sequence[Any]) -> None:
         g = self.guidance.update(*values)
-        self._state.publish(mm.guidance_state(t_ns, g))
-        self._reference.publish(mm.pose_stamped(t_ns, g.reference[0], g.reference[1], g.depth, g.desired_heading))
+        self._state.publish(mm.guidance_state_cdr(t_ns, g))
+        self._reference.publish(mm.pose_stamped_cdr(t_ns, g.reference[0], g.reference[1], g.depth, g.desired_heading))
 
 
 NODE = GuidanceNode

@@ -65,7 +65,8 @@ class NavigatorNode(ScenarioNode):
         got = self._sync.add(t_ns, key, reading)
         if got is None or (reading is None and key == 'truth'):
             return
-        self._odom.publish(mm.odometry(t_ns, self.stage.estimate(got), covariance=self.stage.navigator.covariance()))
+        estimate = self.stage.estimate(got)
+        self._odom.publish(mm.odometry_cdr(t_ns, estimate, covariance=self.stage.navigator.covariance()))
         self._n += 1
         if self._n % STATUS_EVERY == 0:
             self._publish_status()

@@ -60,7 +60,7 @@ class WaypointSwitcherNode(ScenarioNode):
         was = self.mission.state
         leg = self.mission.step(t_ns, x)
         if leg is not None:
-            self._leg.publish(mm.leg_state(t_ns, leg))
+            self._leg.publish(mm.leg_state_cdr(t_ns, leg))
         elif was == tp.RUNNING and self.mission.state == tp.ABORTED:   # the budget spent
             self._report_abort()
         elif was == tp.RUNNING:

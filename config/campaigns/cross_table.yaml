@@ -10,4 +10,4 @@ seas: [calm, current, waves]
 seeds: {first: 1, count: 20}
 wall_budget: 300
 headline: [cte_rms_long, depth_error_rms, heading_error_rms_deg, mission_time, saturation_rate]
-table: {heading: cte_rms_long, depth: depth_error_rms, speed: cruise_speed_rms}
+table: {heading: [cte_rms_long, tracking_error_rms], depth: depth_error_rms, speed: cruise_speed_rms}
