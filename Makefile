@@ -33,6 +33,7 @@ bench: venv
 	$(PY) bench/bench_graph.py
 	$(PY) bench/bench_closed_loop.py
 	$(PY) bench/bench_analysis.py
+	$(PY) bench/bench_campaign.py
 
 clean:
 	rm -rf $(VENV) runs .pytest_cache

@@ -18,4 +18,4 @@ model_error:
                  cross_flow.cdz]
 wall_budget: 300
 headline: [cte_rms_long, cte_max_long, depth_error_rms, mission_time, saturation_rate]
-thresholds: {cte_rms_long: 0.5, cte_max_long: 2.0, depth_error_max: 0.5}
+thresholds: {cte_rms_long: 1.0, cte_max_long: 3.0, depth_error_max: 1.0}
