@@ -22,7 +22,7 @@ from typing import Any
 from auv_campaign.results import ResultStore
 from auv_campaign.runs import RunSpec, expand
 from auv_campaign.spec import CampaignSpec, report_settings
-from auv_campaign.worker import execute
+from auv_campaign.worker import execute, identity
 
 #: seconds between writes of finished rows
 FLUSH_S = 5.0
@@ -60,8 +60,7 @@ def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
 
 def _failed_row(run: RunSpec, campaign: str, exc: BaseException) -> dict[str, Any]:
     """The row of a run whose task itself died (a worker lost, not the run raising)."""
-    return {'run_id': run.run_id, 'campaign': campaign, 'scenario': run.scenario, 'sea': run.sea,
-            'seed': run.seed, 'outcome': 'failed', 'reason': f'{type(exc).__name__}: {exc}'}
+    return {**identity(run, campaign), 'outcome': 'failed', 'reason': f'{type(exc).__name__}: {exc}'}
 
 
 def run_campaign(spec: CampaignSpec, out: Path, *, scheduler: str | None = None, workers: int | None = None,

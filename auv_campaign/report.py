@@ -28,6 +28,7 @@ from matplotlib.figure import Figure
 from auv_campaign.errors import CampaignError
 from auv_campaign.metrics import METRICS
 from auv_campaign.results import SPEC_KEY, read_results
+from auv_campaign.runs import repeat_command
 from auv_campaign.worker import OUTCOMES
 
 #: runs listed as the worst of each group
@@ -84,9 +85,8 @@ def _groups(rows: Sequence[Mapping[str, Any]]) -> list[Group]:
 
 
 def _command(row: Mapping[str, Any], campaign: str) -> str:
-    sets = ''.join(f" --set '{s}'" for s in json.loads(row.get('sets') or '[]'))
-    return (f'auv-sim run {row["scenario"]} --sea {row["sea"]} --seed {row["seed"]}{sets} '
-            f'--bag runs/{campaign}-{row["run_id"]}')
+    return repeat_command(row['scenario'], row['sea'], row['seed'], json.loads(row.get('sets') or '[]'),
+                          f'runs/{campaign}-{row["run_id"]}')
 
 
 def _worst(group: Group, metric: str) -> list[Mapping[str, Any]]:

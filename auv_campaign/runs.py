@@ -12,7 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import zlib
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -42,8 +42,13 @@ class RunSpec:
 
     def command(self, bag: str) -> str:
         """The ``auv-sim run`` command that repeats this run alone, as a node graph recording ``bag``."""
-        sets = ''.join(f" --set '{s}'" for s in self.sets)
-        return f'auv-sim run {self.scenario} --sea {self.sea} --seed {self.seed}{sets} --bag {bag}'
+        return repeat_command(self.scenario, self.sea, self.seed, self.sets, bag)
+
+
+def repeat_command(scenario: str, sea: str, seed: int, sets: Sequence[str], bag: str) -> str:
+    """``auv-sim run`` with a run's scenario, sea, seed and ``--set`` arguments, recording ``bag``."""
+    options = ''.join(f" --set '{s}'" for s in sets)
+    return f'auv-sim run {scenario} --sea {sea} --seed {seed}{options} --bag {bag}'
 
 
 def model_error_factors(draw: ModelErrorDraw, seed: int) -> dict[str, float]:

@@ -26,7 +26,8 @@ from auv_sim.headless import headless_metrics, run_headless
 OUTCOMES = ('complete', 'aborted', 'over_budget', 'failed')
 
 
-def _identity(run: RunSpec, campaign: str) -> dict[str, Any]:
+def identity(run: RunSpec, campaign: str) -> dict[str, Any]:
+    """The columns that say which run a row is."""
     return {
         'run_id': run.run_id, 'campaign': campaign, 'scenario': run.scenario, 'sea': run.sea, 'seed': run.seed,
         'swap': f'{run.swap[0]}:{run.swap[1]}' if run.swap is not None else '',
@@ -39,7 +40,7 @@ def _identity(run: RunSpec, campaign: str) -> dict[str, Any]:
 
 def execute(run: RunSpec, campaign: str) -> dict[str, Any]:
     """Fly ``run`` and return its row (never raises for a run that goes wrong)."""
-    row = _identity(run, campaign)
+    row = identity(run, campaign)
     start = time.monotonic()
     try:
         scenario = load_scenario(run.scenario, sea=run.sea, seed=run.seed, sets=run.sets)
