@@ -1,7 +1,7 @@
 """Metrics of a recorded run, each computed only when the topics it needs are in the bag.
 
 The closed-loop metrics (waypoints, cross-track error per leg, guidance modes, depth steps
-and levels, dead-reckoning drift) are the ones the launcher prints: both go through
+and levels, navigation drift) are the ones the launcher prints: both go through
 ``auv_analysis.trace.trace_metrics``. The route comes from /mission/path and the depth profile
 from the recorder's metadata, or — for a bag from another system — is rebuilt from the depth
 reference the guidance published (``profile_from_reference``).
@@ -87,6 +87,7 @@ def closed_loop_trace(record: BagRecord) -> ClosedLoopTrace | None:
         heading=tv[:, 11], desired_heading=gv[:, _COL['desired_heading_ned']], speed=tv[:, 0],
         desired_pitch=gv[:, _COL['desired_pitch']], desired_speed=gv[:, _COL['desired_speed']],
         complete=record.status.get(tp.MISSION_STATUS.name, {}).get('message') == tp.COMPLETE,
+        nav_covariance=nvv[:, 12:15] if nvv.shape[1] > 12 and np.any(nvv[:, 12:15]) else None,
     )
 
 

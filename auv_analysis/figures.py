@@ -183,7 +183,7 @@ FIGURES: dict[str, tuple[Plot, str]] = {
     'depth': (_depth, 'Gao Figs 13, 16'),
     'depth_actuators': (_plane_and_angle('depth', 10, 'pitch θ', 'Depth actuators and pitch'), 'Gao Figs 14, 17'),
     'sliding_surface': (_sliding, 'Gao Figs 15, 18'),
-    'navigation_error': (_navigation, 'dead reckoning against truth'),
+    'navigation_error': (_navigation, 'estimate against truth'),
     **guo_figures.FIGURES,
     **nguyen_figures.FIGURES,
     **tracking_figures.FIGURES,

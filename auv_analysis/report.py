@@ -156,7 +156,7 @@ COLUMNS: dict[str, Callable[[dict[str, Any]], object]] = {
     'LOS time (s)': lambda m: m.get('route', {}).get('mode_time_s', {}).get('los', math.nan),
     'depth RMS (m)': lambda m: _aggregate(_levels(m), 'error_rms_m', 'rms'),
     'depth max (m)': lambda m: _aggregate(_levels(m), 'error_max_m', 'max'),
-    'DR drift (%)': lambda m: m.get('navigation', {}).get('drift_percent', math.nan),
+    'navigation drift (%)': lambda m: m.get('navigation', {}).get('drift_percent', math.nan),
     'heading at-limit': lambda m: _plane_saturation(m, 'heading', 'at_limit'),
     'heading rate-sat': lambda m: _plane_saturation(m, 'heading'),
     'depth rate-sat': lambda m: _plane_saturation(m, 'depth'),

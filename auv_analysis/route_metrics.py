@@ -7,7 +7,7 @@
   against the leg: what the controller sees and regulates; the difference is navigation
   error);
 * time in each guidance mode; mission time;
-* dead-reckoning drift: |p̂ - p| in the horizontal at the end, as % of the true distance
+* navigation drift: |p̂ - p| in the horizontal at the end, as % of the true distance
   travelled.
 """
 
@@ -49,7 +49,7 @@ class RouteMetrics:
         out = [reached,
                f'mission time {self.mission_time:.1f} s over {self.distance:.0f} m; '
                + ', '.join(f'{m} mode {v:.1f} s' for m, v in self.mode_time.items()),
-               f'dead-reckoning drift {self.drift_m:.2f} m'
+               f'navigation drift {self.drift_m:.2f} m'
                + (f' = {self.drift_percent:.2f} % of distance travelled' if math.isfinite(self.drift_percent) else ''),
                'cross-track error after the turn transient (truth): ']
         flown = [s for s in self.legs if s.samples]

@@ -11,6 +11,7 @@ import numpy as np
 from auv_analysis.depth_metrics import DepthMetrics, depth_metrics
 from auv_analysis.glider_metrics import GliderMetrics, glider_metrics
 from auv_analysis.heading_metrics import HeadingMetrics, heading_metrics
+from auv_analysis.navigation_metrics import NavigationMetrics, navigation_metrics
 from auv_analysis.route_metrics import RouteMetrics, route_metrics
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Route
@@ -38,6 +39,7 @@ class ClosedLoopTrace:
     desired_pitch: np.ndarray
     desired_speed: np.ndarray
     complete: bool
+    nav_covariance: np.ndarray | None = None   # (P_NN, P_NE, P_EE) per step, m² (None: the navigator has none)
 
 
 @dataclass(frozen=True)
@@ -48,11 +50,13 @@ class RunMetrics:
     depth: DepthMetrics | None   # None when the run has no depth reference (an older contract)
     heading: HeadingMetrics
     glider: GliderMetrics | None = None   # a run whose guidance flew glide / cruise / ascend phases
+    navigation: NavigationMetrics | None = None
 
     def lines(self) -> list[str]:
         """Human-readable summary lines."""
         return [*self.route.lines(), *(self.depth.lines() if self.depth is not None else ()), *self.heading.lines(),
-                *(self.glider.lines() if self.glider is not None else ())]
+                *(self.glider.lines() if self.glider is not None else ()),
+                *(self.navigation.lines() if self.navigation is not None else ())]
 
 
 def trace_metrics(trace: ClosedLoopTrace, route: Route, profile: DepthProfile | None) -> RunMetrics:
@@ -64,4 +68,5 @@ def trace_metrics(trace: ClosedLoopTrace, route: Route, profile: DepthProfile | 
         heading=heading_metrics(trace.t, trace.heading, trace.desired_heading),
         glider=glider_metrics(trace.t, trace.mode, trace.pitch, trace.desired_pitch, trace.depth,
                               trace.depth_reference, trace.speed, trace.desired_speed),
+        navigation=navigation_metrics(trace.truth_ne, trace.nav_ne, trace.nav_covariance),
     )

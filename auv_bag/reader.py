@@ -96,7 +96,7 @@ class BagRecord:
     metadata: dict[str, str]          # rosbag2 custom_data (scenario, sea, seed, mode, ...) if any
     planes: dict[str, tuple[str, ...]]  # controller plane → the joints it drives (recorder metadata)
     truth: Series | None              # 12-state NED/FRD
-    nav: Series | None
+    nav: Series | None                # 12-state NED/FRD, then the horizontal covariance P_NN, P_NE, P_EE (m²)
     guidance: Series | None           # GUIDANCE_COLUMNS (mode as its code in MODE_NAMES)
     route: tuple[tuple[float, float], ...] | None   # (N, E) waypoints of /mission/path
     actuators: JointSeries | None     # /actuators/state
@@ -193,6 +193,16 @@ def _odometry(raw: bytes, msgtype: str) -> tuple[float, tuple[float, ...], tuple
         return _stamp(msg), (p.x, p.y, p.z, o.x, o.y, o.z, o.w), (lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
 
 
+def _horizontal_covariance(raw: bytes, msgtype: str) -> list[float]:
+    """(P_NN, P_NE, P_EE) of an Odometry's pose covariance, m² (all zero: none given)."""
+    try:
+        cov = cdr.odometry_covariance(raw)
+    except (ValueError, struct.error):
+        cov = tuple(TYPESTORE.deserialize_cdr(raw, msgtype).pose.covariance)
+    ned = frames.pose_covariance_enu_to_ned(cov)
+    return [ned[0], ned[1], ned[7]]
+
+
 def _diagnostic_values(raw: bytes, msgtype: str) -> tuple[float, dict[str, str]]:
     try:
         t, kv = cdr.diagnostic_values(raw)
@@ -266,7 +276,7 @@ def read_bag(path: Path, topics: Collection[tp.Topic] = DECODED) -> BagRecord:
                 t, pose, twist = _odometry(raw, msgtype)
                 x = mp.state_from_pose_twist(pose, twist)
                 if x is not None:
-                    odom[topic][t] = x
+                    odom[topic][t] = x + _horizontal_covariance(raw, msgtype) if topic == tp.NAV_ODOM.name else x
             elif topic == tp.GUIDANCE_STATE.name:
                 t, kv = _diagnostic_values(raw, msgtype)
                 row = _guidance_row(kv)

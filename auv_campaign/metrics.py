@@ -35,6 +35,10 @@ METRICS: dict[str, Metric] = {
     'distance': Metric('m', 'true horizontal distance travelled'),
     'drift_m': Metric('m', 'final horizontal navigation error'),
     'drift_percent': Metric('%', 'final navigation error per distance travelled'),
+    'nav_error_rms': Metric('m', 'horizontal navigation error RMS over the run'),
+    'nav_error_max': Metric('m', 'largest horizontal navigation error'),
+    'nees_mean': Metric('', 'time-averaged horizontal-position NEES (2 when consistent; NaN without covariance)'),
+    'nees_within_95': Metric('', 'fraction of steps whose NEES is within the χ²₂ 95 % bound (0.95 when consistent)'),
     'cte_rms': Metric('m', 'cross-track error RMS over every leg (truth, after the turn transient)'),
     'cte_max': Metric('m', 'largest cross-track error over every leg'),
     'cte_rms_long': Metric('m', 'cross-track error RMS over the long legs'),
@@ -86,6 +90,10 @@ def metrics_row(metrics: RunMetrics, tracking: TrackingMetrics | None, route: Ro
         'cte_max_long': _largest(s.max for s in long_legs),
         'heading_error_rms_deg': math.degrees(metrics.heading.error_rms),
     }
+    nav = metrics.navigation
+    row.update({'nav_error_rms': nav.error_rms, 'nav_error_max': nav.error_max, 'nees_mean': nav.nees_mean,
+                'nees_within_95': nav.nees_within_95} if nav is not None else
+               dict.fromkeys(('nav_error_rms', 'nav_error_max', 'nees_mean', 'nees_within_95'), math.nan))
     d = metrics.depth
     row['depth_error_rms'] = _pooled((v.samples, v.rms) for v in d.levels) if d is not None else math.nan
     row['depth_error_max'] = _largest(v.max for v in d.levels) if d is not None else math.nan

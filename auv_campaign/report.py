@@ -33,22 +33,26 @@ from auv_campaign.worker import OUTCOMES
 
 #: runs listed as the worst of each group
 WORST = 3
+#: the metrics that are fractions of the time (shown as percentages)
+FRACTIONS = ('saturation_amplitude', 'saturation_rate', 'nees_within_95')
 NUMBER = re.compile(r'[-+]?\d+(\.\d+)?')
 
 
 @dataclass(frozen=True)
 class Group:
-    """The runs of one scenario variant in one sea."""
+    """The runs of one scenario variant at one grid point in one sea."""
 
     scenario: str
     swap: str
     sea: str
     rows: tuple[Mapping[str, Any], ...]
+    point: str = ''
 
     @property
     def label(self) -> str:
-        """``scenario [plane:controller] / sea``."""
-        return f'{self.scenario}{f" [{self.swap}]" if self.swap else ""} / {self.sea}'
+        """``scenario [plane:controller] (grid point) / sea``."""
+        return (f'{self.scenario}{f" [{self.swap}]" if self.swap else ""}{f" ({self.point})" if self.point else ""}'
+                f' / {self.sea}')
 
     def values(self, metric: str) -> np.ndarray:
         """The finite values of ``metric`` across the group's runs."""
@@ -59,8 +63,10 @@ class Group:
 def _fmt(value: float, metric: str) -> str:
     if not math.isfinite(value):
         return '–'
-    if METRICS[metric].unit == '':
-        return f'{value:.1%}' if metric.startswith('saturation') else f'{value:.0f}'
+    if metric in FRACTIONS:
+        return f'{value:.1%}'
+    if metric == 'waypoints_reached':
+        return f'{value:.0f}'
     return f'{value:.3g}'
 
 
@@ -78,10 +84,24 @@ def passed(row: Mapping[str, Any], thresholds: Mapping[str, float]) -> bool:
     return all(row.get(m) is not None and math.isfinite(row[m]) and row[m] <= bound for m, bound in thresholds.items())
 
 
+def _point(row: Mapping[str, Any]) -> str:
+    """A run's grid point, short: the last component of each path = its value (flow style)."""
+    params = json.loads(row.get('parameters') or '{}')
+    return ', '.join(f'{k.rsplit(".", 1)[-1]}={_flow(v)}' for k, v in params.items())
+
+
+def _flow(value: Any) -> str:
+    if isinstance(value, dict):
+        return '{' + ', '.join(f'{k}: {_flow(v)}' for k, v in value.items()) + '}'
+    return str(value)
+
+
 def _groups(rows: Sequence[Mapping[str, Any]]) -> list[Group]:
-    keys = dict.fromkeys((r['scenario'], r.get('swap') or '', r['sea']) for r in rows)
-    return [Group(s, w, sea, tuple(r for r in rows if (r['scenario'], r.get('swap') or '', r['sea']) == (s, w, sea)))
-            for s, w, sea in keys]
+    def key(r: Mapping[str, Any]) -> tuple[str, str, str, str]:
+        return r['scenario'], r.get('swap') or '', _point(r), r['sea']
+
+    keys = dict.fromkeys(key(r) for r in rows)
+    return [Group(s, w, sea, tuple(r for r in rows if key(r) == (s, w, p, sea)), p) for s, w, p, sea in keys]
 
 
 def _command(row: Mapping[str, Any], campaign: str) -> str:

@@ -33,7 +33,8 @@ def identity(run: RunSpec, campaign: str) -> dict[str, Any]:
         'swap': f'{run.swap[0]}:{run.swap[1]}' if run.swap is not None else '',
         'sets': json.dumps(list(run.sets)), 'parameters': json.dumps(dict(run.parameters)),
         'model_error': json.dumps(dict(run.factors)),
-        **{f'param.{k}': v for k, v in run.parameters.items()},
+        # a grid value that is a mapping or a list (a whole section) is a column of its JSON
+        **{f'param.{k}': json.dumps(v) if isinstance(v, dict | list) else v for k, v in run.parameters.items()},
         **{f'error.{k}': v for k, v in run.factors.items()},
     }
 

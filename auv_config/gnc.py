@@ -34,6 +34,7 @@ from auv_config.navigators import NAVIGATORS
 from auv_config.registry import BuildContext
 from auv_control.limiter import SaturationRateLimiter
 from auv_dynamics.plant import InitialState
+from auv_dynamics.sensors import SensorSpec
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.world import sensor_every
 from auv_guidance.waypoint_switcher import RouteParams, SwitchParams, SwitchRule, WaypointSwitcher
@@ -151,13 +152,14 @@ def _controllers(f: Fields, ctx: BuildContext) -> tuple[dict[str, Component], di
 
 
 def parse_gnc(f: Fields, vehicle: VehicleParams, initial: InitialState, time_limit: float,
-              control_period: float) -> GncConfig:
-    """Validate ``command_source`` of type gnc."""
+              control_period: float, sensors: tuple[SensorSpec, ...] = ()) -> GncConfig:
+    """Validate ``command_source`` of type gnc (``sensors``: the scenario's, which a navigator
+    takes its noise model from; the vehicle's if empty)."""
     f.only(('type', 'duration', 'navigation', 'route', 'guidance', 'controllers', 'fixed', 'safe'))
     duration = f.positive('duration')
     if duration > time_limit:
         raise f.error('duration', f'must be <= time_limit ({time_limit:g} s), got {duration:g}')
-    ctx = BuildContext(vehicle, initial, control_period)
+    ctx = BuildContext(vehicle, initial, control_period, sensors=sensors or vehicle.sensors)
     nf = f.sub('navigation', {'type': 'dead_reckoning'})
     navigator = NAVIGATORS.choose(nf)
     gf = f.sub('guidance')

@@ -21,7 +21,7 @@ from auv_config.fields import shown
 
 #: the keys of a scenario's top level (all it may have), and of its command source, that a path may start with
 TOP_KEYS = ('name', 'description', 'vehicle', 'sea', 'seed', 'time_limit', 'timing', 'initial', 'sensors',
-            'nodes', 'command_source', 'disturbance', 'obstacles', 'model_error')
+            'nodes', 'command_source', 'disturbance', 'obstacles', 'model_error', 'water_depth')
 SOURCE_KEYS = ('type', 'duration', 'table', 'navigation', 'route', 'guidance', 'controllers', 'fixed', 'safe')
 
 

@@ -18,6 +18,7 @@ from auv_config.errors import ConfigError
 from auv_config.fields import Fields, shown
 from auv_dynamics.models import model_class
 from auv_dynamics.plant import InitialState
+from auv_dynamics.sensors import SensorSpec
 from auv_dynamics.vehicle import VehicleParams
 from auv_msgs_py.depth_profile import DepthProfile
 
@@ -25,12 +26,14 @@ from auv_msgs_py.depth_profile import DepthProfile
 @dataclass(frozen=True)
 class BuildContext:
     """What an entry may use to validate and build itself: the vehicle, its initial state, the
-    control period (s) and the scenario's seed (for a law with a random source of its own)."""
+    control period (s), the scenario's seed (for a law with a random source of its own) and the
+    sensors as the scenario tuned them (a navigator's noise model)."""
 
     vehicle: VehicleParams
     initial: InitialState
     control_period: float
     seed: int = 0
+    sensors: tuple[SensorSpec, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -84,6 +84,10 @@ class Scenario:
     #: vehicle they make, which the plant integrates (``auv_config.model_error``)
     model_error: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
     plant_vehicle: VehicleParams | None = None
+    #: the suite of datasheet error terms the sensors come from (``config/sensors.yaml``)
+    sensor_preset: str = ''
+    #: the seabed's depth (m): a DVL above its maximum altitude loses bottom lock (inf: not modelled)
+    water_depth: float = math.inf
 
     @property
     def duration(self) -> float:
@@ -96,7 +100,7 @@ class Scenario:
     @property
     def context(self) -> BuildContext:
         """What the registry entries build from."""
-        return BuildContext(self.vehicle, self.initial, self.timing.control_period, self.seed)
+        return BuildContext(self.vehicle, self.initial, self.timing.control_period, self.seed, self.sensors)
 
 
 def list_scenarios() -> list[str]:
@@ -259,7 +263,8 @@ def load_scenario(
     if seed is not None and (seed < 0 or seed >= 2**32):
         raise ConfigError(f'seed: must be an integer in [0, 2^32), got {seed}')
     initial = _initial(f.sub('initial', {}), vehicle)
-    gnc = parse_gnc(source, vehicle, initial, time_limit, timing.control_period) if kind == 'gnc' else None
+    sensors = tune_sensors(f.sub('sensors', {}), vehicle.sensor_preset, vehicle.sensors, timing.control_period)
+    gnc = parse_gnc(source, vehicle, initial, time_limit, timing.control_period, sensors) if kind == 'gnc' else None
     if gnc is not None and not f.has('obstacles'):
         for plane, inputs in gnc.controller_inputs.items():
             if 'obstacles' in inputs:
@@ -276,7 +281,9 @@ def load_scenario(
         time_limit=time_limit,
         timing=_stall_steps(f.sub('timing', {}), timing, gnc),
         initial=initial,
-        sensors=tune_sensors(f.sub('sensors', {}), vehicle.sensors, timing.control_period),
+        sensors=sensors,
+        sensor_preset=f.sub('sensors', {}).raw('preset', vehicle.sensor_preset),
+        water_depth=f.number('water_depth', math.inf, low=0.0, high=DEPTH_M) if f.has('water_depth') else math.inf,
         nodes=_nodes(f, kind, gnc, {'obstacles'} if f.has('obstacles') else set()),
         open_loop=_open_loop(source, vehicle, time_limit) if kind == 'open_loop' else None,
         gnc=gnc,

@@ -199,8 +199,9 @@ def parse_vehicle(data: Any, where: str) -> VehicleParams:
     acf.only(name for name, _, _ in model.actuators)
     actuators = tuple(_actuator(name, kind, quantity, acf.sub(name)) for name, kind, quantity in model.actuators)
     data_sections = _data(f, model)
+    preset, sensors = parse_vehicle_sensors(f.sub('sensors', {}))
     params = VehicleParams(f.string('name'), model.name, _rigid_body(f.sub('rigid_body')), actuators,
-                           parse_vehicle_sensors(f.sub('sensors', {})), data_sections)
+                           sensors, data_sections, preset)
     check_dynamics(params, model, where)
     return params
 

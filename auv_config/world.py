@@ -14,6 +14,7 @@ def world_config(scenario: Scenario) -> WorldConfig:
         control_period=scenario.timing.control_period,
         initial=scenario.initial,
         sensors=scenario.sensors,
+        seabed=scenario.water_depth,
         current=scenario.sea.current,
         waves=scenario.sea.waves,
         seed=scenario.seed,

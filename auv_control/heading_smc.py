@@ -24,6 +24,24 @@ LOS mode. With ψ̃_LOS = ψ - ψ_LOS (eq. (28)) and ψ̇_LOS ≈ 0, the surface
 
 Signs: with b < 0 (NPS AUV II) a positive σ (turning to starboard of where it should)
 produces a positive rudder, which turns to port.
+
+Rate-bounded boundary layer (an extension; off with ``rate_share`` = 0, the paper's fixed φ).
+Inside its layer the switching term is linear in σ with gain G = η/(φ U |b cos ψ̃|) (CTE) or
+η₂/(φ₂ |b|) (LOS), so a surface that fluctuates at σ̇ — measurement noise, or first-order wave
+motion the steering cannot and need not follow — moves the rudder at G σ̇. Like Gao's depth
+law, which widens its layer until the command fits the fin's amplitude limits (eqs. (45)-(48)),
+and after Slotine & Li 1991 §7.2's time-varying layer sized to what the actuator can follow,
+the layer here is the smallest that keeps that part of the rudder rate within a share κ of the
+rate limit δ̇_max:
+
+    φ_k = max(φ, η σ̇_rms,k / (U |b cos ψ̃| κ δ̇_max)),   σ̇_rms,k² = σ̇_rms,k-1² + g (σ̇_k² - σ̇_rms,k-1²)
+
+with σ̇_k the surface's backward difference per control period T and g = 1 - e^{-T/τ} a
+first-order mean-square filter of time constant τ (``rate_tau``), fed only while σ is inside
+the layer (outside it the switching term is saturated and σ̇ does not reach the rudder). A
+transient far outside the layer still gets the full reaching gain η, so the approach to the path
+is unchanged; near the path the rudder stops chattering at its rate limit (the cost is a wider
+band around σ = 0, σ_ss = φ d/η for a disturbance d).
 """
 
 from __future__ import annotations
@@ -51,6 +69,8 @@ class HeadingSmcParams:
     eta1 (m/s³), phi1 (m/s²): reaching gain and boundary-layer width of σ₁.
     lam2 (1/s): λ₂ of the LOS surface, the heading-error decay rate on σ₂ = 0.
     eta2 (rad/s²), phi2 (rad/s): reaching gain and tanh width of σ₂.
+    rate_share κ (in [0, 1]; 0: fixed layers), rate_tau τ (s): the rate-bounded boundary layer,
+    which needs the rudder's rate limit δ̇_max (rad/s, the vehicle's) and the control period T (s).
     """
 
     model: YawModel
@@ -62,22 +82,68 @@ class HeadingSmcParams:
     eta2: float = 0.1
     phi2: float = 0.05
     singular_cos: float = 0.1
+    rate_share: float = 0.0
+    rate_tau: float = 5.0
+    rate_limit: float = math.inf
+    period: float = 0.05
 
 
 def _sat(x: float) -> float:
     return max(-1.0, min(1.0, x))
 
 
+class _RmsRate:
+    """σ̇_rms of one surface: the mean-square filtered backward difference of σ."""
+
+    __slots__ = ('_gain', '_last', '_ms', '_period')
+
+    def __init__(self, period: float, tau: float) -> None:
+        self._period, self._gain = period, 1.0 - math.exp(-period / tau)
+        self._last: float | None = None
+        self._ms = 0.0
+
+    def update(self, sigma: float, inside: bool) -> float:
+        """σ̇_rms after the surface value ``sigma`` of this step, which counts only ``inside`` the
+        layer (outside it the switching term is saturated: σ̇ does not reach the rudder)."""
+        if self._last is not None and inside:
+            rate = (sigma - self._last) / self._period
+            self._ms += self._gain * (rate * rate - self._ms)
+        self._last = sigma
+        return math.sqrt(self._ms)
+
+    def reset(self) -> None:
+        """Forget the surface (its definition changed: a new mode or leg)."""
+        self._last = None
+
+
 class HeadingSmc:
-    """Stateless rudder law; ``__call__`` per control step."""
+    """The rudder law; ``__call__`` per control step (stateful only with the rate-bounded layer)."""
 
     def __init__(self, params: HeadingSmcParams, joint: str) -> None:
         self.params = params
         self.joint = joint
+        self._rms = _RmsRate(params.period, params.rate_tau)
+        self._surface: tuple[Mode, int] | None = None
+        #: the boundary layer of the last step (φ₁ or φ₂, widened or not)
+        self.phi = params.phi1
 
     def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
         """Rudder for navigation estimate x̂ (12-state) and the guidance output."""
         return ControlOutput({self.joint: self.rudder(x, guidance)})
+
+    def _layer(self, phi: float, sigma: float, gain: float, guidance: GuidanceOutput) -> float:
+        """The boundary layer for surface value ``sigma`` whose switching term has rudder gain
+        ``gain``·η/φ (rad per unit σ, before the layer)."""
+        p = self.params
+        if p.rate_share <= 0.0:
+            return phi
+        surface = (guidance.mode, guidance.waypoint)
+        if surface != self._surface:
+            self._rms.reset()
+            self._surface = surface
+            self.phi = phi
+        rms = self._rms.update(sigma, abs(sigma) <= self.phi)
+        return max(phi, gain * rms / (p.rate_share * p.rate_limit))
 
     def rudder(self, x: Sequence[float], guidance: GuidanceOutput) -> float:
         """δ_r of eq. (26) (CTE mode) or eq. (30) (LOS mode), rad."""
@@ -88,11 +154,13 @@ class HeadingSmc:
         if guidance.mode is Mode.LOS:
             err = math.remainder(psi - guidance.desired_heading, math.tau)
             sigma = r + p.lam2 * err
-            return -((a + p.lam2) * r + p.eta2 * math.tanh(sigma / p.phi2)) / b
+            self.phi = phi = self._layer(p.phi2, sigma, p.eta2 / abs(b), guidance)
+            return -((a + p.lam2) * r + p.eta2 * math.tanh(sigma / phi)) / b
         pt = guidance.heading_error
         c, s = math.cos(pt), math.sin(pt)
         sigma = speed * c * r + 2.0 * p.lam * speed * s + p.lam**2 * guidance.cross_track_error
         if abs(c) < p.singular_cos:
             return 0.0
+        self.phi = phi = self._layer(p.phi1, sigma, p.eta1 / abs(speed * b * c), guidance)
         drift = speed * c * (a + 2.0 * p.lam) * r - speed * s * r * r + p.lam**2 * speed * s
-        return -(p.eta1 * _sat(sigma / p.phi1) + drift) / (speed * b * c)
+        return -(p.eta1 * _sat(sigma / phi) + drift) / (speed * b * c)

@@ -78,7 +78,8 @@ class RigidBody:
 
 @dataclass(frozen=True)
 class VehicleParams:
-    """A vehicle: its model class name, rigid body, actuators, sensors and model-specific data."""
+    """A vehicle: its model class name, rigid body, actuators, sensors and model-specific data;
+    ``sensor_preset`` names the suite of datasheet error terms its sensors belong to."""
 
     name: str
     model: str
@@ -86,6 +87,7 @@ class VehicleParams:
     actuators: tuple[ActuatorSpec, ...]
     sensors: tuple[SensorSpec, ...]
     data: Mapping[str, Mapping[str, float]]
+    sensor_preset: str = ''
 
     @property
     def actuator_names(self) -> tuple[str, ...]:

@@ -10,6 +10,7 @@ trajectory everywhere.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -46,6 +47,7 @@ class WorldConfig:
     disturbance: DisturbanceParams | None = None
     obstacles: ObstacleField | None = None
     obstacle_sensor: ObstacleSensorParams | None = None
+    seabed: float = math.inf      # depth of the seabed, m (the DVL's bottom lock)
 
 
 def sensor_every(sensors: Sequence[SensorSpec], control_period: float) -> dict[str, int]:
@@ -67,7 +69,7 @@ class World:
         waves = WaveField(config.waves, streams[1]) if config.waves else None
         disturbance = Disturbance(config.disturbance) if config.disturbance is not None else None
         self.plant = Plant(config.vehicle, config.dt, config.initial, current, waves, disturbance)
-        env = Environment(body.rho, body.g)
+        env = Environment(body.rho, body.g, config.seabed)
         self.sensors = tuple(make_sensor(spec, rng, env)
                              for spec, rng in zip(config.sensors, streams[2:-1], strict=True))
         self.obstacle_sensor = (ObstacleSensor(config.obstacle_sensor, streams[-1])

@@ -68,7 +68,7 @@ class DeadReckoning:
         depth: DepthReading | None = readings.get('depth')
         if imu is not None:
             self._attitude, self._rates = imu.attitude, imu.rates
-        if dvl is not None:
+        if dvl is not None and dvl.valid:   # without bottom lock: on the last good velocity
             if self._dvl is None or self._gain == 1.0:
                 self._smoothed = dvl.velocity
             self._dvl = dvl.velocity
@@ -102,8 +102,13 @@ class DeadReckoning:
         """What /nav/status reports besides the source and counters."""
         return {'distance': f'{self.distance:.2f}', 'sigma': f'{self.sigma:.3f}'}
 
+    def position_covariance(self) -> tuple[float, float, float]:
+        """(P_NN, P_NE, P_EE): σ(d)² on each axis, uncorrelated."""
+        var = self.sigma ** 2
+        return var, 0.0, var
+
     def covariance(self) -> Sequence[float]:
-        """6×6 pose covariance (row-major, ENU/FLU order x y z roll pitch yaw) for Odometry."""
+        """6×6 pose covariance (row-major, NED/FRD order N E D φ θ ψ)."""
         cov = [0.0] * 36
         var = self.sigma**2
         cov[0] = cov[7] = var

@@ -8,15 +8,19 @@ it the depth loop is blind). Times are sim-time nanoseconds.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 
 class SensorWatch:
-    """Last report time of each named sensor; ``stale`` names the first one overdue."""
+    """Last report time of each named sensor; ``stale`` names the first one overdue: silent for
+    longer than the timeout, or than two of its own periods for a sensor slower than that (a
+    position fix every few seconds)."""
 
-    def __init__(self, names: Sequence[str], timeout_ns: int, start_ns: int = 0) -> None:
+    def __init__(self, names: Sequence[str], timeout_ns: int, start_ns: int = 0,
+                 periods_ns: Mapping[str, int] | None = None) -> None:
         self._last = dict.fromkeys(names, start_ns)
-        self._timeout = timeout_ns
+        periods = periods_ns or {}
+        self._timeout = {name: max(timeout_ns, 2 * periods.get(name, 0)) for name in names}
 
     def seen(self, name: str, t_ns: int) -> None:
         """``name`` reported at ``t_ns``."""
@@ -25,6 +29,6 @@ class SensorWatch:
     def stale(self, t_ns: int) -> str | None:
         """The reason if a sensor has been silent for longer than the timeout at ``t_ns``."""
         for name, last in self._last.items():
-            if t_ns - last > self._timeout:
+            if t_ns - last > self._timeout[name]:
                 return f'{name} sensor stale: none for {(t_ns - last) / 1e9:.2f} s at t = {t_ns / 1e9:.2f} s'
         return None

@@ -26,3 +26,7 @@ class TruthNavigator:
     def covariance(self) -> Sequence[float] | None:
         """None: no covariance."""
         return None
+
+    def position_covariance(self) -> tuple[float, float, float] | None:
+        """None: no covariance."""
+        return None

@@ -72,6 +72,15 @@ def odometry(raw: bytes | memoryview) -> tuple[int, tuple[float, ...], tuple[flo
     return t, pose, _TWIST.unpack_from(b, off)
 
 
+def odometry_covariance(raw: bytes | memoryview) -> tuple[float, ...]:
+    """The 36 pose covariances (row-major, ENU/FLU order x y z roll pitch yaw) of a nav_msgs/Odometry."""
+    b = _check(raw)
+    _, off = _header(b)
+    _, off = _string(b, off)            # child_frame_id
+    off += -off % 8
+    return struct.unpack_from('<36d', b, off + 7 * 8)
+
+
 def joint_state(raw: bytes | memoryview
                 ) -> tuple[int, tuple[str, ...], tuple[float, ...], tuple[float, ...], tuple[float, ...]]:
     """(stamp ns, names, positions, velocities, efforts) of a sensor_msgs/JointState."""
@@ -102,12 +111,20 @@ def imu(raw: bytes | memoryview) -> tuple[int, tuple[float, ...], tuple[float, .
     return t, orientation, rates, _VEC3.unpack_from(b, off)
 
 
-def twist_linear(raw: bytes | memoryview) -> tuple[int, tuple[float, ...]]:
-    """(stamp ns, linear velocity) of a geometry_msgs/TwistWithCovarianceStamped."""
+def twist_linear(raw: bytes | memoryview) -> tuple[int, tuple[float, ...], float]:
+    """(stamp ns, linear velocity, its x variance) of a geometry_msgs/TwistWithCovarianceStamped."""
     b = _check(raw)
     t, off = _header(b)
     off += -off % 8
-    return t, _VEC3.unpack_from(b, off)
+    return t, _VEC3.unpack_from(b, off), _F64.unpack_from(b, off + 6 * 8)[0]
+
+
+def pose_position(raw: bytes | memoryview) -> tuple[int, tuple[float, ...], float]:
+    """(stamp ns, position, its x variance) of a geometry_msgs/PoseWithCovarianceStamped."""
+    b = _check(raw)
+    t, off = _header(b)
+    off += -off % 8
+    return t, _VEC3.unpack_from(b, off), _F64.unpack_from(b, off + 7 * 8)[0]
 
 
 def fluid_pressure(raw: bytes | memoryview) -> tuple[int, float]:

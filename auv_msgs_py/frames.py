@@ -104,3 +104,20 @@ def wire_state(x: Sequence[float]) -> list[float]:
     """A 12-state [u v w p q r N E D φ θ ψ] as the receiver of its Odometry message sees it (the
     attitude through the quaternion; the other fields cross exactly)."""
     return [*x[:9], *attitude_through_quaternion(x[9], x[10], x[11])]
+
+
+#: the pose perturbation in ENU/FLU (x y z roll pitch yaw) as signed components of the NED/FRD one
+#: (N E D φ θ ψ): δx = δE, δy = δN, δz = -δD, δroll = δφ, δpitch = -δθ, δyaw = -δψ
+_POSE_NED_INDEX = (1, 0, 2, 3, 4, 5)
+_POSE_NED_SIGN = (1.0, 1.0, -1.0, 1.0, -1.0, -1.0)
+
+
+def pose_covariance_ned_to_enu(cov: Sequence[float]) -> list[float]:
+    """A 6×6 pose covariance (row-major) in NED/FRD order [N E D φ θ ψ] as ROS orders it, ENU/FLU
+    [x y z roll pitch yaw]: C' = T C Tᵀ with T the signed permutation above (an involution, so the
+    same map converts back)."""
+    idx, sign = _POSE_NED_INDEX, _POSE_NED_SIGN
+    return [sign[i] * sign[j] * cov[6 * idx[i] + idx[j]] for i in range(6) for j in range(6)]
+
+
+pose_covariance_enu_to_ned = pose_covariance_ned_to_enu

@@ -14,10 +14,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import Point, PoseStamped, TwistWithCovarianceStamped, Vector3Stamped
+from geometry_msgs.msg import Point, PoseStamped, PoseWithCovarianceStamped, TwistWithCovarianceStamped, Vector3Stamped
 from nav_msgs.msg import Odometry, Path
 from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
@@ -39,12 +40,13 @@ from auv_msgs_py.parse import (
 )
 from auv_msgs_py.types import (
     AdaptiveState,
-    DepthReading,
     DvlReading,
+    FixReading,
     GuidanceOutput,
     ImuReading,
     Leg,
     Obstacle,
+    Reading,
     SlidingState,
 )
 
@@ -69,11 +71,12 @@ def clock(t_ns: int) -> Clock:
 def odometry_cdr(t_ns: int, x: Sequence[float], child_frame: str = frames.BASE_FRAME,
                  frame: str = frames.MAP_FRAME, covariance: Sequence[float] | None = None) -> bytes:
     """Odometry of the 12-state x = [u v w p q r N E D φ θ ψ] (NED/FRD) in ENU/FLU, serialized;
-    ``covariance`` the pose's (zero if None), the twist's zero."""
+    ``covariance`` the pose's in NED/FRD order [N E D φ θ ψ] (zero if None), the twist's zero."""
     pose = (*frames.ned_to_enu((x[6], x[7], x[8])), *frames.attitude_ned_to_quaternion_enu(x[9], x[10], x[11]))
     twist = (*frames.frd_to_flu((x[0], x[1], x[2])), *frames.frd_to_flu((x[3], x[4], x[5])))
+    pose_cov = _ZERO36 if covariance is None else frames.pose_covariance_ned_to_enu(covariance)
     return (cdr.Writer().header(t_ns, frame).string(child_frame)
-            .doubles(pose).doubles(_ZERO36 if covariance is None else covariance).doubles(twist).doubles(_ZERO36)
+            .doubles(pose).doubles(pose_cov).doubles(twist).doubles(_ZERO36)
             .data())
 
 
@@ -84,35 +87,62 @@ def odometry(t_ns: int, x: Sequence[float], child_frame: str = frames.BASE_FRAME
 
 
 def imu_cdr(t_ns: int, attitude: Sequence[float], rates: Sequence[float], specific_force: Sequence[float],
-            attitude_var: float, rate_var: float, accel_var: float) -> bytes:
-    """sensor_msgs/Imu in base_link (FLU) from marine attitude, FRD rates and specific force, serialized."""
+            attitude_var: Sequence[float], rate_var: float, accel_var: float) -> bytes:
+    """sensor_msgs/Imu in base_link (FLU) from marine attitude, FRD rates and specific force,
+    serialized; ``attitude_var`` the variances of roll, pitch and heading."""
+    roll, pitch, heading = attitude_var
     return (cdr.Writer().header(t_ns, frames.BASE_FRAME)
-            .doubles(frames.attitude_ned_to_quaternion_enu(*attitude)).doubles(_diag3(attitude_var))
+            .doubles(frames.attitude_ned_to_quaternion_enu(*attitude))
+            .doubles([roll, 0.0, 0.0, 0.0, pitch, 0.0, 0.0, 0.0, heading])
             .doubles(frames.frd_to_flu(tuple(rates))).doubles(_diag3(rate_var))  # type: ignore[arg-type]
             .doubles(frames.frd_to_flu(tuple(specific_force))).doubles(_diag3(accel_var))  # type: ignore[arg-type]
             .data())
 
 
 def imu(t_ns: int, attitude: Sequence[float], rates: Sequence[float], specific_force: Sequence[float],
-        attitude_var: float, rate_var: float, accel_var: float) -> Imu:
+        attitude_var: Sequence[float], rate_var: float, accel_var: float) -> Imu:
     """``imu_cdr`` as a message."""
     return deserialize_message(imu_cdr(t_ns, attitude, rates, specific_force, attitude_var, rate_var, accel_var),
                                Imu)
 
 
-def dvl_cdr(t_ns: int, velocity: Sequence[float], var: float) -> bytes:
-    """Bottom-lock DVL velocity (FRD in, FLU out) as TwistWithCovarianceStamped, serialized."""
+def dvl_cdr(t_ns: int, velocity: Sequence[float], var: float, valid: bool = True) -> bytes:
+    """Bottom-lock DVL velocity (FRD in, FLU out) as TwistWithCovarianceStamped, serialized; a ping
+    without bottom lock (``valid`` False) has a zero velocity and its variances -1 ("no data", as
+    sensor_msgs/Imu marks a field it does not provide, REP 145)."""
     cov = [0.0] * 36
     for i in range(3):
-        cov[7 * i] = var
+        cov[7 * i] = var if valid else -1.0
     return (cdr.Writer().header(t_ns, frames.BASE_FRAME)
             .doubles((*frames.frd_to_flu(tuple(velocity)), 0.0, 0.0, 0.0)).doubles(cov)  # type: ignore[arg-type]
             .data())
 
 
-def dvl(t_ns: int, velocity: Sequence[float], var: float) -> TwistWithCovarianceStamped:
+def dvl(t_ns: int, velocity: Sequence[float], var: float, valid: bool = True) -> TwistWithCovarianceStamped:
     """``dvl_cdr`` as a message."""
-    return deserialize_message(dvl_cdr(t_ns, velocity, var), TwistWithCovarianceStamped)
+    return deserialize_message(dvl_cdr(t_ns, velocity, var, valid), TwistWithCovarianceStamped)
+
+
+#: the orientation variance of a position fix, rad²: not measured (a consumer must not fuse it)
+FIX_ORIENTATION_VAR = 1.0e6
+
+
+def fix_cdr(t_ns: int, position: Sequence[float], sigma: float, valid: bool = True) -> bytes:
+    """A position fix (NED in, ENU out) as a map-frame PoseWithCovarianceStamped, serialized: the
+    variance σ² on each position axis, the orientation not measured (identity, variance 1e6); a
+    cycle without a fix (``valid`` False) has its position variances -1."""
+    var = sigma * sigma if valid else -1.0
+    cov = [0.0] * 36
+    for i in range(6):
+        cov[7 * i] = var if i < 3 else FIX_ORIENTATION_VAR
+    return (cdr.Writer().header(t_ns, frames.MAP_FRAME)
+            .doubles((*frames.ned_to_enu(tuple(position)), 0.0, 0.0, 0.0, 1.0)).doubles(cov)  # type: ignore[arg-type]
+            .data())
+
+
+def fix(t_ns: int, position: Sequence[float], sigma: float, valid: bool = True) -> PoseWithCovarianceStamped:
+    """``fix_cdr`` as a message."""
+    return deserialize_message(fix_cdr(t_ns, position, sigma, valid), PoseWithCovarianceStamped)
 
 
 def depth_cdr(t_ns: int, pressure: float, var: float) -> bytes:
@@ -303,10 +333,13 @@ def path(t_ns: int, waypoints: Sequence[tuple[float, float]], down: float) -> Pa
     return msg
 
 
-def reading_cdr(t_ns: int, value: ImuReading | DvlReading | DepthReading, variances: Sequence[float]) -> bytes:
-    """The sensor message of a reading (its noise variances in the covariance fields), serialized."""
+def reading_cdr(t_ns: int, value: Reading, variances: Sequence[Any]) -> bytes:
+    """The sensor message of a reading (its error variances in the covariance fields; a fix
+    carries its own σ), serialized."""
     if isinstance(value, ImuReading):
         return imu_cdr(t_ns, value.attitude, value.rates, value.specific_force, *variances)
     if isinstance(value, DvlReading):
-        return dvl_cdr(t_ns, value.velocity, *variances)
+        return dvl_cdr(t_ns, value.velocity, *variances, valid=value.valid)
+    if isinstance(value, FixReading):
+        return fix_cdr(t_ns, value.position, value.sigma, value.valid)
     return depth_cdr(t_ns, value.pressure, *variances)

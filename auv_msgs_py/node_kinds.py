@@ -41,13 +41,13 @@ def _controller(plane: str, state: tp.Topic) -> NodeKind:
 
 KINDS: dict[str, NodeKind] = {k.name: k for k in (
     NodeKind('plant', 'auv_dynamics.nodes.plant_node',
-             _names(tp.CLOCK, tp.TRUTH_ODOM, tp.IMU, tp.DVL, tp.DEPTH, tp.OBSTACLE_SENSOR, tp.CURRENT,
-                    tp.WAVE_ELEVATION, tp.ACTUATOR_STATE, tp.PLANT_STATUS),
+             _names(tp.CLOCK, tp.TRUTH_ODOM, tp.IMU, tp.DVL, tp.DEPTH, tp.USBL, tp.GPS, tp.OBSTACLE_SENSOR,
+                    tp.CURRENT, tp.WAVE_ELEVATION, tp.ACTUATOR_STATE, tp.PLANT_STATUS),
              _names(tp.ACTUATOR_COMMAND, tp.MISSION_STATUS)),
     NodeKind('open_loop', 'auv_control.nodes.open_loop_node', _names(tp.CONTROL_COMMAND, tp.MISSION_STATUS),
              _names(tp.CLOCK), 'open_loop'),
     NodeKind('navigator', 'auv_guidance.nodes.navigator_node', _names(tp.NAV_ODOM, tp.NAV_STATUS),
-             _names(tp.IMU, tp.DVL, tp.DEPTH), 'gnc'),
+             _names(tp.IMU, tp.DVL, tp.DEPTH, tp.USBL, tp.GPS), 'gnc'),
     NodeKind('waypoint_switcher', 'auv_guidance.nodes.waypoint_switcher_node',
              _names(tp.GUIDANCE_LEG, tp.MISSION_PATH, tp.MISSION_STATUS),
              _names(tp.NAV_ODOM, tp.CLOCK, tp.NAV_STATUS), 'gnc'),

@@ -13,6 +13,7 @@ from auv_msgs_py.types import (
     AdaptiveState,
     DepthReading,
     DvlReading,
+    FixReading,
     GuidanceOutput,
     ImuReading,
     Leg,
@@ -73,11 +74,24 @@ def imu_reading(orientation: Sequence[float], rates: Sequence[float], force: Seq
                       frames.flu_to_frd(tuple(rates)), frames.flu_to_frd(tuple(force)))  # type: ignore[arg-type]
 
 
-def dvl_reading(linear: Sequence[float]) -> DvlReading | None:
-    """The FRD velocity of a DVL's FLU linear velocity, or None if not finite."""
+def dvl_reading(linear: Sequence[float], variance: float) -> DvlReading | None:
+    """The FRD velocity of a DVL's FLU linear velocity (a ping without bottom lock if its variance
+    is negative: ``messages.dvl_cdr``), or None if not finite."""
+    if variance < 0.0:
+        return DvlReading((0.0, 0.0, 0.0), valid=False)
     if not all(map(math.isfinite, linear)):
         return None
     return DvlReading(frames.flu_to_frd(tuple(linear)))  # type: ignore[arg-type]
+
+
+def fix_reading(position: Sequence[float], variance: float) -> FixReading | None:
+    """The NED fix of a PoseWithCovarianceStamped's ENU position and x variance (no fix if it is
+    negative: ``messages.fix_cdr``), or None if not finite."""
+    if variance < 0.0:
+        return FixReading((0.0, 0.0, 0.0), 0.0, valid=False)
+    if not all(map(math.isfinite, (*position, variance))):
+        return None
+    return FixReading(frames.enu_to_ned(tuple(position)), math.sqrt(variance))  # type: ignore[arg-type]
 
 
 def depth_reading(pressure: float) -> DepthReading | None:

@@ -41,6 +41,8 @@ TRUTH_ODOM = Topic('/truth/odom', 'nav_msgs/msg/Odometry')
 IMU = Topic('/sensors/imu', 'sensor_msgs/msg/Imu')
 DVL = Topic('/sensors/dvl', 'geometry_msgs/msg/TwistWithCovarianceStamped')
 DEPTH = Topic('/sensors/depth', 'sensor_msgs/msg/FluidPressure')
+USBL = Topic('/sensors/usbl', 'geometry_msgs/msg/PoseWithCovarianceStamped')
+GPS = Topic('/sensors/gps', 'geometry_msgs/msg/PoseWithCovarianceStamped')
 NAV_ODOM = Topic('/nav/odom', 'nav_msgs/msg/Odometry')
 MISSION_PATH = Topic('/mission/path', 'nav_msgs/msg/Path', LATCHED)
 MISSION_STATUS = Topic('/mission/status', 'diagnostic_msgs/msg/DiagnosticStatus', LATCHED)
@@ -64,7 +66,7 @@ WORLD_OBSTACLES = Topic('/world/obstacles', 'visualization_msgs/msg/MarkerArray'
 
 #: Everything the recorder takes by default.
 CONTRACT: tuple[Topic, ...] = (
-    CLOCK, TRUTH_ODOM, IMU, DVL, DEPTH, NAV_ODOM, MISSION_PATH, MISSION_STATUS,
+    CLOCK, TRUTH_ODOM, IMU, DVL, DEPTH, USBL, GPS, NAV_ODOM, MISSION_PATH, MISSION_STATUS,
     CONTROL_COMMAND, ACTUATOR_COMMAND, ACTUATOR_STATE, CURRENT, WAVE_ELEVATION,
     PLANT_STATUS, LIMITER_STATUS, GUIDANCE_LEG, GUIDANCE_STATE, GUIDANCE_REFERENCE, NAV_STATUS,
     HEADING_CONTROL_STATE, DEPTH_CONTROL_STATE, SPEED_CONTROL_STATE, OBSTACLE_SENSOR, WORLD_OBSTACLES,
@@ -77,7 +79,8 @@ BY_NAME: dict[str, Topic] = {t.name: t for t in (*CONTRACT, GRAPH_READY)}
 #: Mission status values (DiagnosticStatus.message; the 'state' key holds the same word).
 RUNNING, COMPLETE, ABORTED = 'running', 'complete', 'aborted'
 #: the topic each navigator input arrives on (a sensor's readings, or the ground truth)
-INPUT_TOPICS: dict[str, Topic] = {'imu': IMU, 'dvl': DVL, 'depth': DEPTH, 'truth': TRUTH_ODOM}
+INPUT_TOPICS: dict[str, Topic] = {'imu': IMU, 'dvl': DVL, 'depth': DEPTH, 'usbl': USBL, 'gps': GPS,
+                                  'truth': TRUTH_ODOM}
 #: the topic of each input a guidance law or a controller may read (``time`` needs none)
 READ_TOPICS: dict[str, Topic] = {'estimate': NAV_ODOM, 'leg': GUIDANCE_LEG, 'guidance': GUIDANCE_STATE,
                                  'obstacles': OBSTACLE_SENSOR}

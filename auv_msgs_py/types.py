@@ -26,9 +26,11 @@ class ImuReading:
 
 @dataclass(frozen=True)
 class DvlReading:
-    """Body velocity over ground (u, v, w), FRD."""
+    """Body velocity over ground (u, v, w), FRD; ``valid`` False: no bottom lock this ping (the
+    velocity is then zero and means nothing)."""
 
     velocity: tuple[float, float, float]
+    valid: bool = True
 
 
 @dataclass(frozen=True)
@@ -38,7 +40,18 @@ class DepthReading:
     pressure: float
 
 
-Reading = ImuReading | DvlReading | DepthReading
+@dataclass(frozen=True)
+class FixReading:
+    """An absolute position fix (USBL/LBL acoustic fix, GPS at the surface): NED position (m) of
+    the vehicle at the fix's measurement time, the 1σ the fix source claims for each axis (m),
+    and ``valid`` False when there is no fix this cycle (out of range, submerged, lost reply)."""
+
+    position: tuple[float, float, float]
+    sigma: float
+    valid: bool = True
+
+
+Reading = ImuReading | DvlReading | DepthReading | FixReading
 
 
 def is_finite(reading: Reading) -> bool:

@@ -17,7 +17,7 @@ from auv_control.control_output import ControlOutput
 from auv_msgs_py.frames import attitude_through_quaternion, wire_state
 from auv_msgs_py.parse import wire_obstacles
 from auv_msgs_py.topics import ABORTED
-from auv_msgs_py.types import DepthReading, DvlReading, GuidanceOutput, ImuReading, Leg, is_finite
+from auv_msgs_py.types import DepthReading, DvlReading, FixReading, GuidanceOutput, ImuReading, Leg, is_finite
 from auv_pipeline.command import CommandStage
 from auv_pipeline.mission import MissionStage
 from auv_pipeline.navigation import NavigationStage
@@ -34,7 +34,7 @@ class Guidance(Protocol):
 Controller = Callable[..., ControlOutput]
 
 
-_READINGS = (ImuReading, DvlReading, DepthReading)
+_READINGS = (ImuReading, DvlReading, DepthReading, FixReading)
 
 
 def wire_reading(name: str, reading: Any) -> Any:

@@ -17,7 +17,9 @@ from auv_guidance.sensor_watch import SensorWatch
 
 
 class Navigator(Protocol):
-    """A navigation core: ``update`` folds in one step's inputs and returns x̂_k (12-state)."""
+    """A navigation core: ``update`` folds in one step's inputs and returns x̂_k (12-state);
+    ``covariance`` the 6×6 pose covariance, row-major in NED/FRD order [N E D φ θ ψ], or None;
+    ``position_covariance`` its horizontal block (P_NN, P_NE, P_EE), or None."""
 
     reads: tuple[str, ...]
 
@@ -26,6 +28,8 @@ class Navigator(Protocol):
     def status(self) -> dict[str, str]: ...
 
     def covariance(self) -> Sequence[float] | None: ...
+
+    def position_covariance(self) -> tuple[float, float, float] | None: ...
 
 
 class NavigationStage:
@@ -37,7 +41,8 @@ class NavigationStage:
         self.sensors = tuple(name for name in self.reads if name in every)
         self._every = {name: every.get(name, 1) for name in self.reads}
         self._period_ns = period_ns
-        self._watch = SensorWatch(self.sensors, stale_timeout_ns)
+        self._watch = SensorWatch(self.sensors, stale_timeout_ns,
+                                  periods_ns={name: every[name] * period_ns for name in self.sensors})
         self.fault: str | None = None
 
     def due(self, t_ns: int) -> list[str]:

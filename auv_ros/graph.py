@@ -39,7 +39,7 @@ class GraphSpec:
     reads: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
 
-_SENSOR_TOPICS = {**{name: tp.INPUT_TOPICS[name].name for name in ('imu', 'dvl', 'depth')},
+_SENSOR_TOPICS = {**{name: tp.INPUT_TOPICS[name].name for name in ('imu', 'dvl', 'depth', 'usbl', 'gps')},
                   'obstacles': tp.OBSTACLE_SENSOR.name}
 
 

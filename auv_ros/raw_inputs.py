@@ -11,7 +11,7 @@ from collections.abc import Callable
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TwistWithCovarianceStamped
+from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import FluidPressure, Imu, JointState
@@ -20,7 +20,7 @@ from visualization_msgs.msg import MarkerArray
 from auv_msgs_py import cdr
 from auv_msgs_py import parse as mp
 from auv_msgs_py.joints import FIELDS
-from auv_msgs_py.types import DepthReading, DvlReading, GuidanceOutput, ImuReading, Leg, Obstacle
+from auv_msgs_py.types import DepthReading, DvlReading, FixReading, GuidanceOutput, ImuReading, Leg, Obstacle
 
 #: a decoder: serialized message → (stamp ns, value or None)
 Decoder = Callable[[bytes], tuple[int, Any]]
@@ -51,12 +51,23 @@ def imu(raw: bytes) -> tuple[int, ImuReading | None]:
 def dvl(raw: bytes) -> tuple[int, DvlReading | None]:
     """The FRD velocity of a DVL's TwistWithCovarianceStamped."""
     try:
-        t_ns, linear = cdr.twist_linear(raw)
+        t_ns, linear, variance = cdr.twist_linear(raw)
     except _FAST_ERRORS:
         msg = deserialize_message(raw, TwistWithCovarianceStamped)
         v = msg.twist.twist.linear
-        return mp.to_ns(msg.header.stamp), mp.dvl_reading((v.x, v.y, v.z))
-    return t_ns, mp.dvl_reading(linear)
+        return mp.to_ns(msg.header.stamp), mp.dvl_reading((v.x, v.y, v.z), msg.twist.covariance[0])
+    return t_ns, mp.dvl_reading(linear, variance)
+
+
+def fix(raw: bytes) -> tuple[int, FixReading | None]:
+    """The NED position fix of a PoseWithCovarianceStamped (USBL, GPS)."""
+    try:
+        t_ns, position, variance = cdr.pose_position(raw)
+    except _FAST_ERRORS:
+        msg = deserialize_message(raw, PoseWithCovarianceStamped)
+        p = msg.pose.pose.position
+        return mp.to_ns(msg.header.stamp), mp.fix_reading((p.x, p.y, p.z), msg.pose.covariance[0])
+    return t_ns, mp.fix_reading(position, variance)
 
 
 def depth(raw: bytes) -> tuple[int, DepthReading | None]:

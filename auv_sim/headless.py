@@ -38,8 +38,9 @@ class GuidanceTrace:
     mode code (index in ``MODE_NAMES``), along-track distance and depth reference (m), desired
     heading and pitch (rad) and speed (m/s, NaN where none), the guidance's reference point (N, E:
     the look-ahead or path point, or a trajectory's p_d), the depth law's sliding state
-    [σ, φ, δ_eq, feasible] (NaN rows for a law without one), and per plane with an adaptive law its
-    parameter estimates (one row per step)."""
+    [σ, φ, δ_eq, feasible] (NaN rows for a law without one), per plane with an adaptive law its
+    parameter estimates (one row per step), and the navigator's horizontal position covariance
+    (P_NN, P_NE, P_EE), m² (NaN rows for one without)."""
 
     nav: np.ndarray
     waypoint: np.ndarray
@@ -53,6 +54,7 @@ class GuidanceTrace:
     sliding: np.ndarray
     estimates: dict[str, np.ndarray]
     reached_at: tuple[int, ...]
+    nav_covariance: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -98,6 +100,9 @@ def run_headless(scenario: Scenario, duration: float | None = None, wall_budget:
     speed_ref = np.empty(steps + 1)
     reference = np.empty((steps + 1, 2))
     sliding = np.full((steps + 1, 4), np.nan)
+    nav_cov = np.full((steps + 1, 3), np.nan)
+    navigator = loop.navigation.navigator if loop is not None else None
+    has_cov = navigator is not None and navigator.position_covariance() is not None
     estimates: dict[str, np.ndarray] = {}
     complete = False
     aborted: str | None = None
@@ -122,6 +127,8 @@ def run_headless(scenario: Scenario, duration: float | None = None, wall_budget:
                 mission_over = True
                 break
             nav[k] = out.nav
+            if has_cov:
+                nav_cov[k] = navigator.position_covariance()  # type: ignore[union-attr]
             waypoint[k] = g.waypoint
             mode[k] = _MODE_CODES[g.mode]
             along[k] = g.along_track
@@ -161,7 +168,8 @@ def run_headless(scenario: Scenario, duration: float | None = None, wall_budget:
         m = k if mission_over else n
         trace = GuidanceTrace(nav[:m], waypoint[:m], mode[:m], along[:m], depth_ref[:m], desired[:m], pitch_ref[:m],
                               speed_ref[:m], reference[:m], sliding[:m],
-                              {plane: e[:m] for plane, e in estimates.items()}, tuple(loop.mission.switcher.reached_at))
+                              {plane: e[:m] for plane, e in estimates.items()}, tuple(loop.mission.switcher.reached_at),
+                              nav_cov[:m])
     return HeadlessResult(t[:n], x[:n], act[:n], cmd[:n], limit.limiter, complete, trace, aborted, over_budget)
 
 
@@ -175,6 +183,7 @@ def headless_trace(res: HeadlessResult) -> ClosedLoopTrace:
         waypoint=g.waypoint, mode=g.mode, along=g.along, depth_reference=g.depth_reference,
         heading=res.x[:m, 11], desired_heading=g.desired_heading, speed=res.x[:m, 0],
         desired_pitch=g.desired_pitch, desired_speed=g.desired_speed, complete=res.complete,
+        nav_covariance=g.nav_covariance if np.isfinite(g.nav_covariance).any() else None,
     )
 
 

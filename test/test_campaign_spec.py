@@ -120,7 +120,7 @@ def test_shipped_specs_are_valid() -> None:
 
 @pytest.mark.parametrize(('argv', 'message'), [
     (['campaign', 'nope'], "auv-sim: campaign 'nope': no such file or shipped campaign; shipped: cross_table, "
-                           'gao2012_monte_carlo\n'),
+                           'gao2012_monte_carlo, navigation\n'),
     (['campaign', 'cross_table', '--workers', '0'], 'auv-sim: --workers: must be an integer in [1, 256], got 0\n'),
     (['campaign', 'cross_table', '--workers', '2', '--scheduler', 'tcp://h:8786'],
      'auv-sim: --workers sizes the embedded cluster: drop it with --scheduler\n'),

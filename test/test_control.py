@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from auv_config.vehicles import load_vehicle
@@ -100,3 +101,24 @@ def test_depth_pd_signs() -> None:
     assert stern([1.5, 0, 0, 0, 0, 0, 0, 0, 15.0, 0, 0, 0]) < 0
     assert stern([1.5, 0, 0, 0, 0, 0, 0, 0, 10.0, 0, 0.1, 0]) > 0
     assert stern([1.5, 0, 0, 0, 0.05, 0, 0, 0, 10.0, 0, 0, 0]) > 0  # pitching up: damped
+
+
+def test_the_rate_bounded_layer_keeps_noise_off_the_rudder_rate_and_leaves_a_transient_alone() -> None:
+    """A surface that jitters by white noise: with the fixed layer the switching term moves the
+    rudder by more than its 20°/s rate limit allows; with κ = 0.3 the layer widens until the
+    jitter moves it at about 30 % of that limit, and far outside the layer the command is the
+    fixed law's (the full reaching gain)."""
+    rate_limit, period = math.radians(20.0), 0.05
+    fixed = HeadingSmc(HeadingSmcParams(MODEL, rate_limit=rate_limit, period=period), 'rudder')
+    bounded = HeadingSmc(HeadingSmcParams(MODEL, rate_share=0.3, rate_limit=rate_limit, period=period), 'rudder')
+    rng = np.random.default_rng(1)
+    noise = rng.normal(0.0, 0.3, 2000)                          # e jitter, m: σ₁ jitters by λ² e
+    rates = {}
+    for name, law in (('fixed', fixed), ('bounded', bounded)):
+        rudder = np.array([law.rudder(_x(), _guidance(Mode.CTE, e=float(e))) for e in noise])
+        rates[name] = np.sqrt(np.mean(np.diff(rudder[200:]) ** 2)) / period
+    assert rates['fixed'] > rate_limit
+    assert rates['bounded'] == pytest.approx(0.3 * rate_limit, rel=0.25)
+    assert bounded.phi > fixed.params.phi1
+    far = _guidance(Mode.CTE, e=40.0)
+    assert bounded.rudder(_x(), far) == pytest.approx(fixed.rudder(_x(), far))

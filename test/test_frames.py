@@ -70,3 +70,20 @@ def test_non_finite_odometry_is_rejected() -> None:
     msg = mm.odometry(0, [0.0] * 12)
     msg.pose.pose.position.x = math.nan
     assert mp.state_from_odometry(msg) is None
+
+
+def test_a_pose_covariance_converts_both_ways_as_the_perturbations_do() -> None:
+    """C_enu = T C_ned Tᵀ for δx = δE, δy = δN, δz = -δD, δroll = δφ, δpitch = -δθ, δyaw = -δψ:
+    checked against the linear map, and back."""
+    rng = np.random.default_rng(3)
+    a = rng.normal(size=(6, 6))
+    ned = a @ a.T
+    t = np.zeros((6, 6))
+    for row, (col, sign) in enumerate(((1, 1), (0, 1), (2, -1), (3, 1), (4, -1), (5, -1))):
+        t[row, col] = sign
+    enu = np.array(frames.pose_covariance_ned_to_enu(ned.ravel().tolist())).reshape(6, 6)
+    np.testing.assert_allclose(enu, t @ ned @ t.T, atol=1e-12)
+    assert enu[0, 0] == ned[1, 1] and enu[0, 1] == ned[1, 0] and enu[2, 5] == ned[2, 5]
+    np.testing.assert_array_equal(np.array(frames.pose_covariance_enu_to_ned(enu.ravel().tolist())).reshape(6, 6), ned)
+    msg = mm.odometry(0, [0.0] * 12, covariance=ned.ravel().tolist())
+    np.testing.assert_allclose(np.array(msg.pose.covariance).reshape(6, 6), enu, atol=0)

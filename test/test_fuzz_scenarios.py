@@ -307,11 +307,11 @@ def _scenario(tmp_path: Path, content: str | bytes, name: str = 's.yaml') -> Pat
     (TURNING.replace('time_limit: 400.0', 'time_limit: 0x' + 'f' * 5000),
      r'auv-sim: scenario\.time_limit: must be a finite number > 0, got <an integer of about 6021 digits>'),
     (TURNING.replace('time_limit: 400.0', 'time_limit: ' + '9' * 5000),
-     r"line 8, column 13: cannot read '9999.*9999' as tag:yaml\.org,2002:int"),
+     r"line 9, column 13: cannot read '9999.*9999' as tag:yaml\.org,2002:int"),
     (TURNING.replace('seed: 1', 'seed: 1\nseed: 2'),
-     r"auv-sim: scenario: invalid YAML in .*: line 8, column 1: duplicate key 'seed' \(first at line 7\)"),
+     r"auv-sim: scenario: invalid YAML in .*: line 9, column 1: duplicate key 'seed' \(first at line 8\)"),
     (TURNING.replace('timing: {dt: 0.01,', 'timing: {dt: 0.01, dt: 0.02,'),
-     r"line 9, column 20: duplicate key 'dt' \(first at line 9\)"),
+     r"line 10, column 20: duplicate key 'dt' \(first at line 10\)"),
     (TURNING.replace('time_limit: 400.0', 'time_limit: !!float abc'), r"cannot read 'abc' as tag:yaml.org,2002:float"),
     (TURNING.replace('seed: 1', 'seed: !!timestamp x'), r'cannot read .x. as tag:yaml\.org,2002:timestamp'),
     (TURNING.replace('seed: 1', 'seed: !!bool maybe'), r'cannot read .maybe. as tag:yaml\.org,2002:bool'),
@@ -378,7 +378,7 @@ def test_huge_gains_and_distances_are_refused(tmp_path: Path, where: str, value:
     ('hydrodynamics.Ndr', 0.0, r'scenario\.command_source\.controllers\.heading\.type: gao2012_heading_smc needs '
                                r'.* a rudder that turns the vehicle'),
     ('sensors.imu.rate', 5e-324, r'sensors\.imu\.rate: must be a finite number in \[0\.001, 1000\], got 4\.94'),
-    ('sensors.imu.attitude.sigma', 1e308, r'imu\.attitude\.sigma: must be a finite number >= 0 and <= 1e\+06'),
+    ('sensors.preset', 'cheap', r'sensors\.preset: must be one of low_cost, nav_grade, tactical; got \'cheap\''),
     ('actuators.propeller.limits.max', 1e308, r'propeller\.limits\.max: must be a finite number in \(0, 10000\]'),
 ])
 def test_a_vehicle_that_would_overflow_or_diverge_is_refused(tmp_path: Path, where: str, value: Any,

@@ -164,7 +164,7 @@ def test_the_graph_and_headless_stop_alike_when_the_budget_is_spent(tmp_path: Pa
 
 def test_a_glitching_imu_is_rejected_alike_in_the_graph_and_headless(tmp_path: Path) -> None:
     """NaN IMU readings from 2 s to 3 s (`sensors.imu.glitch`): published as NaN, rejected by the
-    navigator (dead reckoning carries on without them), the same estimate headless and as a graph."""
+    navigator (the EKF carries on without them), the same estimate and covariance headless and as a graph."""
     data = yaml.safe_load(S_ROUTE.read_text())
     data['command_source']['duration'] = 6.0
     data['sensors'] = {'imu': {'glitch': [2.0, 3.0]}}
@@ -179,7 +179,9 @@ def test_a_glitching_imu_is_rejected_alike_in_the_graph_and_headless(tmp_path: P
     result = run_in_process(scenario, RunOptions(str(path), None, None, 'lockstep', bag, True, quiet=True))
     assert result.reason == 'mission aborted: duration 6 s spent with 0 of 7 waypoints reached'
     record = read_bag(bag, [tp.NAV_ODOM, tp.TRUTH_ODOM])
-    np.testing.assert_allclose(record.nav.values[:120], res.guidance.nav, rtol=0, atol=1e-6)   # + t = 6 s, unguided
+    np.testing.assert_allclose(record.nav.values[:120, :12], res.guidance.nav, rtol=0, atol=1e-6)  # + 6 s, unguided
+    # the EKF's covariance crosses on /nav/odom (ENU there) and comes back to the headless one
+    np.testing.assert_allclose(record.nav.values[:120, 12:], res.guidance.nav_covariance, rtol=1e-12, atol=0)
     with AnyReader([bag], default_typestore=TYPESTORE) as reader:
         imu = [reader.deserialize(raw, c.msgtype) for c, _, raw in
                reader.messages(connections=[c for c in reader.connections if c.topic == tp.IMU.name])]

@@ -47,8 +47,9 @@ def test_the_mission_dives_cruises_and_surfaces(mission) -> None:
     (k0, k1) = np.flatnonzero(steady)[[0, -1]]
     path = math.atan2(x[k1, 8] - x[k0, 8], res.guidance.along[k1] - res.guidance.along[k0])
     assert math.degrees(path) == pytest.approx(30.0, abs=0.5)       # down the 30° line
-    # flown nose down by less: the trimmed glide's angle of attack, 5.5° (hybrid_glider.glide_trim)
-    assert np.degrees(np.mean(x[steady, 10])) == pytest.approx(-30.0 + 5.5, abs=1.5)
+    # flown nose down by less: the trimmed glide's angle of attack, 5.5° (hybrid_glider.glide_trim), and
+    # the vertical LOS's correction for the heave the trim leaves out (1-2° across sensor suites and seeds)
+    assert np.degrees(np.mean(x[steady, 10])) == pytest.approx(-30.0 + 5.5, abs=2.0)
 
 
 def test_the_propeller_runs_only_in_the_cruise(mission) -> None:

@@ -8,11 +8,12 @@ import math
 import pytest
 from rclpy.serialization import serialize_message
 
+from auv_dynamics.sensors import NO_FIX, NO_LOCK
 from auv_msgs_py import cdr
 from auv_msgs_py import messages as mm
 from auv_msgs_py import parse as mp
 from auv_msgs_py.mission import Route
-from auv_msgs_py.types import DepthReading, DvlReading, GuidanceOutput, ImuReading, Leg, Mode
+from auv_msgs_py.types import DepthReading, DvlReading, FixReading, GuidanceOutput, ImuReading, Leg, Mode
 from auv_ros import raw_inputs
 
 T_NS = 12_345_678_901
@@ -24,7 +25,7 @@ IMU = ImuReading((0.01, -0.05, 2.0), (0.001, -0.002, 0.003), (0.1, -0.2, -9.8))
 
 
 def _cases() -> list[tuple[str, bytes, object]]:
-    imu = mm.imu(T_NS, IMU.attitude, IMU.rates, IMU.specific_force, 1e-6, 1e-6, 1e-4)
+    imu = mm.imu(T_NS, IMU.attitude, IMU.rates, IMU.specific_force, (1e-6, 1e-6, 4e-6), 1e-6, 1e-4)
     o, a, f = imu.orientation, imu.angular_velocity, imu.linear_acceleration
     return [
         ('state', serialize_message(mm.odometry(T_NS, X)), mp.state_from_odometry(mm.odometry(T_NS, X))),
@@ -32,7 +33,10 @@ def _cases() -> list[tuple[str, bytes, object]]:
         ('guidance', serialize_message(mm.guidance_state(T_NS, GUIDANCE)), GUIDANCE),
         ('imu', serialize_message(imu), mp.imu_reading((o.x, o.y, o.z, o.w), (a.x, a.y, a.z), (f.x, f.y, f.z))),
         ('dvl', serialize_message(mm.dvl(T_NS, (1.5, 0.01, -0.02), 1e-4)), DvlReading((1.5, 0.01, -0.02))),
+        ('dvl', serialize_message(mm.dvl(T_NS, (0.0, 0.0, 0.0), 1e-4, valid=False)), NO_LOCK),
         ('depth', serialize_message(mm.depth(T_NS, 151_000.5, 2500.0)), DepthReading(151_000.5)),
+        ('fix', serialize_message(mm.fix(T_NS, (10.0, -20.0, 5.0), 0.25)), FixReading((10.0, -20.0, 5.0), 0.25)),
+        ('fix', serialize_message(mm.fix(T_NS, (0.0, 0.0, 0.0), 0.0, valid=False)), NO_FIX),
     ]
 
 
@@ -47,13 +51,14 @@ def test_the_fallback_deserializer_gives_the_same(decoder: str, raw: bytes, want
     def refuse(*_args: object) -> None:
         raise ValueError('unknown layout')
 
-    for name in ('odometry', 'diagnostic_values', 'imu', 'twist_linear', 'fluid_pressure', 'joint_state'):
+    for name in ('odometry', 'diagnostic_values', 'imu', 'twist_linear', 'pose_position', 'fluid_pressure',
+                 'joint_state'):
         monkeypatch.setattr(cdr, name, refuse)
     assert getattr(raw_inputs, decoder)(raw) == (T_NS, want)
 
 
 def test_the_imu_reading_is_the_marine_frame_attitude_within_rounding() -> None:
-    raw = serialize_message(mm.imu(T_NS, IMU.attitude, IMU.rates, IMU.specific_force, 0.0, 0.0, 0.0))
+    raw = serialize_message(mm.imu(T_NS, IMU.attitude, IMU.rates, IMU.specific_force, (0.0,) * 3, 0.0, 0.0))
     _, reading = raw_inputs.imu(raw)
     assert reading is not None
     assert all(math.isclose(a, b, abs_tol=1e-12) for a, b in zip(reading.attitude, IMU.attitude, strict=True))

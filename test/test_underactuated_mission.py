@@ -23,23 +23,30 @@ OBSTACLE_SCENARIOS = ('underactuated_static_obstacles', 'underactuated_moving_ob
                       'underactuated_moving_obstacle_turn', 'underactuated_moving_obstacle_follow')
 
 
-def _tracking_error(name: str, sets: tuple[str, ...] = (), seed: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+def _tracking_error(name: str, sets: tuple[str, ...] = (), seed: int | None = None
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Time, the true position's error against the reference and the estimate's, per guided step."""
     sc = load_scenario(name, sets=sets, seed=seed)
     res = run_headless(sc)
     assert res.complete
     ref = sc.gnc.guidance.params.reference
-    p = np.array([ref.position(t) for t in res.t])
-    return res.t, np.hypot(res.x[:, 6] - p[:, 0], res.x[:, 7] - p[:, 1])
+    m = len(res.guidance.nav)
+    p = np.array([ref.position(t) for t in res.t[:m]])
+    return res.t[:m], np.hypot(*(res.x[:m, 6:8] - p).T), np.hypot(*(res.guidance.nav[:, 6:8] - p).T)
 
 
 @pytest.mark.parametrize(('name', 'after'), [('underactuated_circle', 80.0), ('underactuated_sinusoid', 50.0)])
 def test_the_papers_references_are_tracked_with_model_error(name: str, after: float) -> None:
-    """Circle (10 % model error, 20 N surge disturbance) and sinusoid (5 %): within 0.35 m of the
-    reference after the transient — the dead-reckoning estimate's own error, 0.1-0.3 m."""
+    """Circle (10 % model error, 20 N surge disturbance) and sinusoid (5 %): after the transient the
+    controller holds its estimate within 6 cm of the reference, and the true position is off by
+    the navigation error on top (dead reckoning on the navigation-grade suite: 0.1-0.5 m over these
+    100-150 m)."""
     for seed in (1, 2, 3):
-        t, err = _tracking_error(name, seed=seed)
+        t, err, estimated = _tracking_error(name, seed=seed)
         assert err[0] == pytest.approx(2.0, abs=0.3)
-        assert err[t > after].max() < 0.35, seed
+        late = t > after
+        assert estimated[late].max() < 0.06, seed
+        assert err[late].max() < 0.6, seed
 
 
 def test_the_thrust_never_leaves_the_limits_of_22() -> None:

@@ -1,9 +1,12 @@
-"""``heading: {type: gao2012_heading_smc, lam, eta1, phi1, lam2, eta2, phi2, design_speed, singular_cos}``:
-the CTE/LOS sliding-mode rudder laws of Gao et al. 2012 §3.1 (``auv_control.heading_smc``),
-on the yaw model of any vehicle whose model class offers yaw derivatives.
+"""``heading: {type: gao2012_heading_smc, lam, eta1, phi1, lam2, eta2, phi2, design_speed, singular_cos,
+rate_share, rate_tau}``: the CTE/LOS sliding-mode rudder laws of Gao et al. 2012 §3.1
+(``auv_control.heading_smc``), on the yaw model of any vehicle whose model class offers yaw
+derivatives; ``rate_share`` > 0 widens the boundary layers so that the surface's fluctuation
+moves the rudder at most at that share of its rate limit (the vehicle's ``rate_max_deg``).
 
 Bounds (far beyond the paper's gains, which are 0.02-0.4): the surface rates lam, lam2 ≤ 10 1/s,
-the reaching gains and boundary layers eta1, phi1, eta2, phi2 ≤ 100 (their SI units)."""
+the reaching gains and boundary layers eta1, phi1, eta2, phi2 ≤ 100 (their SI units); rate_share
+in [0, 1], rate_tau in (0, 600] s."""
 
 from __future__ import annotations
 
@@ -20,13 +23,15 @@ RATE_MAX, GAIN_MAX = 10.0, 100.0
 
 
 def parse(f: Fields, ctx: BuildContext) -> OneJoint:
-    f.only(('type', 'design_speed', 'lam', 'eta1', 'phi1', 'lam2', 'eta2', 'phi2', 'singular_cos'))
+    f.only(('type', 'design_speed', 'lam', 'eta1', 'phi1', 'lam2', 'eta2', 'phi2', 'singular_cos', 'rate_share',
+            'rate_tau'))
     derivatives: YawDerivatives = design_model(ctx, 'yaw', f, NAME)
     if not derivatives.inertia > 0.0 or derivatives.n_delta == 0.0:
         raise ConfigError(f'{f.where("type")}: {NAME} needs a yaw model with I_z - N_ṙ > 0 and a rudder that '
                           f'turns the vehicle (N_δ ≠ 0); vehicle {shown(ctx.vehicle.name)} has '
                           f'{derivatives.inertia:g} kg m² and {derivatives.n_delta:g} kg')
     d = HeadingSmcParams(YawModel.from_derivatives(derivatives))
+    limits = ctx.vehicle.actuator(derivatives.joint).limits
     design_speed = f.number('design_speed', d.design_speed, low=0.1, high=10.0)
     gains = {k: f.positive(k, getattr(d, k), ceiling=RATE_MAX if k.startswith('lam') else GAIN_MAX)
              for k in ('lam', 'eta1', 'phi1', 'lam2', 'eta2', 'phi2')}
@@ -35,6 +40,10 @@ def parse(f: Fields, ctx: BuildContext) -> OneJoint:
         design_speed=design_speed,
         **gains,
         singular_cos=f.number('singular_cos', d.singular_cos, low=0.0, high=1.0, strict_low=True),
+        rate_share=f.number('rate_share', d.rate_share, low=0.0, high=1.0),
+        rate_tau=f.positive('rate_tau', d.rate_tau, ceiling=600.0),
+        rate_limit=min(-limits.rate_low, limits.rate_high),
+        period=ctx.control_period,
     )
     return OneJoint(params, derivatives.joint)
 

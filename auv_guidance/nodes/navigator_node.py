@@ -25,7 +25,8 @@ from auv_ros.stamp_sync import StampSync
 
 STATUS_EVERY = 20
 #: input name → the decoder of its serialized message (value None for a non-finite one)
-DECODERS = {'imu': raw_inputs.imu, 'dvl': raw_inputs.dvl, 'depth': raw_inputs.depth, 'truth': raw_inputs.state}
+DECODERS = {'imu': raw_inputs.imu, 'dvl': raw_inputs.dvl, 'depth': raw_inputs.depth, 'usbl': raw_inputs.fix,
+            'gps': raw_inputs.fix, 'truth': raw_inputs.state}
 
 
 class NavigatorNode(ScenarioNode):

@@ -3,6 +3,7 @@ description: >-
   NPS AUV II with no thrust and neutral fins for 600 s: the hull settles and drifts with
   whatever current the sea has (try --sea current).
 vehicle: nps_auv2
+sensors: {preset: tactical}   # tactical-grade AHRS + 600 kHz DVL (config/sensors.yaml)
 sea: current
 seed: 1
 time_limit: 700.0

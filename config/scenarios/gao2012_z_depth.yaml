@@ -6,6 +6,7 @@ description: >-
   and ±20°/s. The paper runs at 5 m/s; the NPS AUV II model tops out at 1.88 m/s (propeller limit
   157 rad/s, u = 0.012 n), so this runs at 150 rad/s → 1.8 m/s.
 vehicle: nps_auv2
+sensors: {preset: tactical}   # tactical-grade AHRS + 600 kHz DVL (config/sensors.yaml)
 sea: calm
 seed: 1
 time_limit: 700.0

@@ -8,7 +8,7 @@ sea: calm
 seed: 1
 time_limit: 200.0
 timing: {dt: 0.01, control_period: 0.5, step_timeout: 5.0}       # 12.5 rad/s sampling (Guo §5.3)
-sensors: {imu: {rate: 2.0}, dvl: {rate: 2.0}, depth: {rate: 2.0}}
+sensors: {preset: nav_grade, imu: {rate: 2.0}, dvl: {rate: 2.0}, depth: {rate: 2.0}}   # the AUV-HM1's FOG AHRS + 300 kHz DVL: navigation grade
 initial:
   position: [0.0, 0.0, 2.0]
   attitude_deg: [0.0, 0.0, 0.0]       # heading north; the waypoint is east: a 90° step (our choice)

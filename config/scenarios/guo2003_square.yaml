@@ -9,7 +9,7 @@ seed: 1
 time_limit: 1000.0
 # Guo samples at 12.5 rad/s (about 2 Hz): control period 0.5 s
 timing: {dt: 0.01, control_period: 0.5, step_timeout: 5.0}
-sensors: {imu: {rate: 2.0}, dvl: {rate: 2.0}, depth: {rate: 2.0}}   # sampled with the controller
+sensors: {preset: nav_grade, imu: {rate: 2.0}, dvl: {rate: 2.0}, depth: {rate: 2.0}}   # the AUV-HM1's FOG AHRS + 300 kHz DVL: navigation grade; sampled with the controller
 initial:
   position: [0.0, 0.0, 2.0]          # NED, m: on the first waypoint, 2 m below the surface (Guo §5)
   attitude_deg: [0.0, 0.0, 0.0]

@@ -9,7 +9,7 @@ sea: calm
 seed: 1
 time_limit: 3600.0
 timing: {dt: 0.02, control_period: 0.2, step_timeout: 5.0}   # a glider is slow: 5 Hz control
-sensors: {imu: {rate: 5.0}, dvl: {rate: 1.0}, depth: {rate: 5.0}}   # IMU and depth sampled with the controller
+sensors: {preset: tactical, imu: {rate: 5.0}, dvl: {rate: 1.0}, depth: {rate: 5.0}}   # the glider's RLG AHRS + 600 kHz DVL: tactical grade; IMU and depth sampled with the controller
 initial:
   position: [0.0, 0.0, 2.0]          # NED, m: 2 m below the surface, on the path
   attitude_deg: [0.0, 0.0, 0.0]

@@ -3,6 +3,7 @@ description: >-
   NPS AUV II open-loop turning circle: 60 s straight run at constant propeller speed,
   then a constant 20° rudder at the same propeller speed until the circle is steady.
 vehicle: nps_auv2
+sensors: {preset: tactical}   # tactical-grade AHRS + 600 kHz DVL (config/sensors.yaml)
 sea: calm
 seed: 1
 time_limit: 400.0

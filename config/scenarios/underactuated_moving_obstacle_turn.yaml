@@ -7,7 +7,8 @@ sea: calm
 seed: 1
 time_limit: 110.0
 timing: {dt: 0.01, control_period: 0.05, step_timeout: 5.0}
-sensors: {imu: {rate: 20.0}, dvl: {rate: 5.0}, depth: {rate: 10.0}}
+# the paper simulates with the state known: a navigation-grade suite (the Maritime I's own is low_cost)
+sensors: {preset: nav_grade}
 initial:
   position: [0.0, 0.0, 2.0]   # NED, m: x = north, y = east; 2 m deep (ours)
   attitude_deg: [0.0, 0.0, 0.0]

@@ -25,13 +25,11 @@ rigid_body:
   # izz + (-Nrdot) = I of Guo eq. (1): izz = 236.634 - 26.98 = 209.654
   inertia: {ixx: 43.794, iyy: 189.046, izz: 209.654, ixy: 0.0, iyz: 0.0, ixz: 0.0}  # kg m^2
 sensors:                 # carried sensors, in the order their random streams are spawned
-  # fibre-optic gyro AHRS (KVH DSP-3000 class: ARW 0.067 deg/sqrt(h) -> 9e-5 rad/s per sample
-  # at 20 Hz, bias stability 1 deg/h = 5e-6 rad/s), heading 0.06 deg
-  imu: {rate: 20.0, attitude: {sigma: 0.001}, gyro: {sigma: 1.0e-4, bias: 5.0e-6}, accel: {sigma: 0.01}}
-  # 300 kHz DVL, bottom lock (RDI Workhorse 300 class: long-term +-0.4 % +-0.2 cm/s; the
-  # 0.2 cm/s offset as the bias, 0.5 cm/s single-ping noise at 5 Hz)
-  dvl: {rate: 5.0, velocity: {sigma: 0.005, bias: 0.002}}   # m/s
-  depth: {rate: 10.0, pressure: {sigma: 20.0}}              # Pa (2 mm of water)
+  # a fibre-optic gyro and a 300 kHz DVL (Guo §6): the navigation-grade suite
+  preset: nav_grade
+  imu: {rate: 20.0}
+  dvl: {rate: 5.0}
+  depth: {rate: 10.0}
 hydrodynamics:           # dimensional (SI), Fossen's signs
   # Added mass: Lamb 1932 (Hydrodynamics §§114-115) for the ellipsoid 1.0 x 0.5 x 0.3 m:
   # alpha0, beta0, gamma0 = 0.2548, 0.6359, 1.1093; k = alpha0/(2 - alpha0) = 0.146 (surge),

@@ -35,15 +35,11 @@ rigid_body:
   # iyy is I_ny of Nguyen (8), the moving mass at u_m = 0 included (Table 1 prints 1.29, see above)
   inertia: {ixx: 0.4065, iyy: 7.923, izz: 7.923, ixy: 0.0, iyz: 0.0, ixz: 0.0}  # kg m^2
 sensors:                 # carried sensors, in the order their random streams are spawned
-  # ring-laser-gyro AHRS with a geomagnetic heading (the HUG's, Nguyen ref. [13]; tactical grade,
-  # Honeywell HG1700 class: ARW 0.125 deg/sqrt(h) -> 1.6e-4 rad/s per sample at 20 Hz, bias
-  # stability 1 deg/h = 4.8e-6 rad/s), attitude 0.1 deg
-  imu: {rate: 20.0, attitude: {sigma: 0.002}, gyro: {sigma: 1.6e-4, bias: 4.8e-6}, accel: {sigma: 0.01}}
-  # compact 600 kHz DVL, bottom lock, as gliders carry (Teledyne Pathfinder 600 class: long-term
-  # +-0.4 % +-0.2 cm/s -> the 0.2 cm/s as the bias; 0.7 cm/s single-ping noise; 2 Hz to save power)
-  dvl: {rate: 2.0, velocity: {sigma: 0.007, bias: 0.002}}   # m/s
-  # piezo-resistive pressure sensor rated for 300 m (30 bar), resolution 0.002 % FS = 60 Pa
-  depth: {rate: 5.0, pressure: {sigma: 60.0}}               # Pa (6 mm of water)
+  # ring-laser-gyro AHRS with a geomagnetic heading (Nguyen ref. [13]) and a 600 kHz DVL at 2 Hz to save power
+  preset: tactical
+  imu: {rate: 20.0}
+  dvl: {rate: 2.0}
+  depth: {rate: 5.0}
 hydrodynamics:           # dimensional (SI), Fossen's signs
   # Table 1 (Nguyen §4), REMUS's values of Prestero 2001 except Xuu (Prestero: -1.62 kg/m)
   Xudot: -0.93           # kg

@@ -36,14 +36,11 @@ rigid_body:
   # iyy = izz (a body of revolution); ixx = m D^2 / 8 (uniform)
   inertia: {ixx: 2.791, iyy: 55.88, izz: 55.88, ixy: 0.0, iyz: 0.0, ixz: 0.0}  # kg m^2
 sensors:                 # carried sensors, in the order their random streams are spawned
-  # MEMS AHRS (Xsens MTi class: roll/pitch 0.3 deg rms dynamic; gyro noise density 0.007 deg/s/sqrt(Hz)
-  # -> 3.9e-4 rad/s per sample at 20 Hz, bias instability 10 deg/h = 4.8e-5 rad/s; accelerometer
-  # 120 ug/sqrt(Hz) -> 0.004 m/s^2). Its 1 deg heading error is slow (magnetic) and not in this model.
-  imu: {rate: 20.0, attitude: {sigma: 0.005}, gyro: {sigma: 3.9e-4, bias: 4.8e-5}, accel: {sigma: 0.004}}
-  # DVL of the AUV-HM1's class (bottom lock, long-term +-0.4 % +-0.2 cm/s: the 0.2 cm/s offset as
-  # the bias, 0.5 cm/s single-ping noise at 5 Hz)
-  dvl: {rate: 5.0, velocity: {sigma: 0.005, bias: 0.002}}   # m/s
-  depth: {rate: 10.0, pressure: {sigma: 20.0}}              # Pa (2 mm of water), as the AUV-HM1's
+  # MEMS AHRS with a magnetic compass and a compact DVL: the low-cost suite
+  preset: low_cost
+  imu: {rate: 20.0}
+  dvl: {rate: 5.0}
+  depth: {rate: 10.0}
 hydrodynamics:           # dimensional (SI), Fossen's signs
   # Added mass: m_ii of Pettersen & Egeland minus the rigid body
   Xudot: -30.19          # kg = mass - m11, m11 = 215

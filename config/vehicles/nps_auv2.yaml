@@ -16,9 +16,11 @@ rigid_body:
   r_b: [0.0, 0.0, 0.0]   # m, centre of buoyancy (body origin)
   inertia: {ixx: 2038.0, iyy: 13587.0, izz: 13587.0, ixy: -13.58, iyz: -13.58, ixz: -13.58}  # kg m^2
 sensors:                 # carried sensors, in the order their random streams are spawned
-  imu: {rate: 20.0, attitude: {sigma: 0.002}, gyro: {sigma: 0.001, bias: 0.0005}, accel: {sigma: 0.02}}
-  dvl: {rate: 5.0, velocity: {sigma: 0.01, bias: 0.002}}   # bottom lock, m/s
-  depth: {rate: 10.0, pressure: {sigma: 50.0}}              # Pa
+  # tactical-grade AHRS and a 600 kHz DVL (config/sensors.yaml); the paper names only "IMU and DVL"
+  preset: tactical
+  imu: {rate: 20.0}
+  dvl: {rate: 5.0}
+  depth: {rate: 10.0}
 cross_flow:              # strip-theory cross-flow drag, block-shaped sections
   cdy: 0.5
   cdz: 0.6

@@ -1,0 +1,436 @@
+"""Extended Kalman filter navigator: IMU strapdown aided by DVL, AHRS heading, depth and position fixes.
+
+A direct (total-state), discrete-time EKF (Fossen 2021, ch. 13: the discrete-time extended
+Kalman filter; ch. 14: aided inertial navigation, the IMU as the process model): the IMU drives
+the prediction once per IMU sample, the other sensors correct it when they report. State (10)
+
+    x = [N, E, D, u, v, w, ψ, b_g, b_ψ, s, B, C]
+
+p = (N, E, D) position NED, ν = (u, v, w) body velocity over ground (FRD), ψ heading, b_g the
+bias of the heading-rate gyro (random walk), b_ψ the bias of the AHRS heading (first-order
+Gauss–Markov, time constant τ_ψ, steady σ_ψb; τ = ∞: a random constant; e.g. compass deviation
+or a FOG's north-seeking error), s the DVL scale-factor error (random constant; the DVL
+measures (1+s)ν), B and C the amplitudes of a magnetic compass's one-cycle deviation
+δψ = B sin ψ + C cos ψ (random constants; Bowditch 2019 §6, the vehicle's residual hard iron:
+a heading-dependent error, which — unlike b_ψ — does not cancel when a lawnmower leg is flown
+back). Roll φ and pitch θ are not states: the AHRS's gravity-referenced values of the
+latest IMU reading are taken as inputs.
+
+Prediction over one IMU interval T with the reading (φ, θ, ψ_m), ω = (p, q, r), f:
+
+* ν̇ = f + Rᵀ(Θ) gⁿ − ω_c × ν, gⁿ = (0, 0, g), ω_c = (p, q, r − b_g) — the strapdown
+  equation in the body frame, the inverse of the IMU model f = ν̇ + ω×ν − Rᵀgⁿ
+  (``auv_dynamics.sensors``); Euler step with the reading of the interval's end;
+* ṗ = R(Θ) ν, Fossen eq. (2.18), by the trapezoidal rule between the start and end attitude;
+* ψ̇ = (q sin φ + (r − b_g) cos φ)/cos θ, the ψ row of the Euler-rate matrix T(Θ), Fossen
+  eq. (2.41) (the numbering ``auv_dynamics.kinematics`` uses; singular at θ = ±90°);
+* b_g ← b_g, b_ψ ← e^{−T/τ} b_ψ, s ← s, B ← B, C ← C.
+
+The transition matrix is the first-order (Euler) discretisation F = I + A T of the Jacobian
+A = ∂ẋ/∂x (Fossen 2021 ch. 13; b_ψ's e^{−T/τ} exact): ∂ṗ/∂ν = R (mean of the interval's two),
+∂ṗ/∂ψ = e₃ × Rν (∂R/∂ψ = S(e₃) R), ∂ν̇/∂ν = −S(ω_c), ∂ν̇/∂b_g = (−v, u, 0), ∂ψ̇/∂b_g =
+−cos φ / cos θ. ∂ν̇/∂ψ = 0: Rᵀgⁿ = g (−sθ, cθ sφ, cθ cφ) is R's last row and does not depend on ψ.
+Process noise Q, added once per step (P⁻ = F P Fᵀ + Q), with the white noises per sample:
+
+* ν: accelerometer white noise per sample, (σ_a T)² I; the roll/pitch white noise σ_φθ of the
+  AHRS through the gravity term, (g σ_φθ T)² (a aᵀ + b bᵀ), a = ∂(Rᵀe₃)/∂φ, b = ∂(Rᵀe₃)/∂θ; model inflation q_ν² T I;
+* ψ: gyro white noise (on q and r) per sample through T(Θ), (σ_g T)²/cos²θ;
+* b_g: random walk, σ_w² T; b_ψ: Gauss–Markov, σ_ψb² (1 − e^{−2T/τ});
+* N, E: q_p² T, the random walk a slowly wandering velocity error the state does not hold
+  (a DVL bias of steady σ_b and correlation time τ_b integrates to 2 σ_b² τ_b t for t ≫ τ_b,
+  Gelb 1974 §3.8) — a "consider" inflation instead of three more states.
+
+The gyro noise through ω×ν ((σ_g |ν| T)², over two orders below the accelerometer's) and the
+attitude noise through R in ṗ (zero horizontally in level flight) are left out. T is the time
+since the last IMU reading: the control period when the IMU is due every step, as normally.
+
+Measurements, processed sequentially in the order heading, DVL, depth, fixes (one corrector
+per sensor with its own H; with independent noises this equals the joint update of a linear
+filter):
+
+* heading (the IMU's ψ_m): h = ψ + b_ψ + B sin ψ + C cos ψ, innovation wrapped to (−π, π],
+  R = σ_ψ²;
+* 'dvl' with bottom lock (``valid``): h = (1+s)ν, R = (σ_dvl² + σ_dvl,bias²) I₃; a ping without
+  lock is skipped, not an outlier: the IMU bridges ν and the covariance grows;
+* 'depth': z = (p − p_atm)/(ρ g), h = D, R = σ_D²;
+* 'usbl', 'gps' (``FixReading``, ``valid``): the fix is the position at t − L, L the source's
+  latency; to first order h = p − L R(Θ) ν, H = [I₃, −L R, −L e₃ × Rν, 0] (the ψ column of
+  the latency term kept), R = σ_fix² I₃ with the fix's own σ.
+
+Each is gated on its normalised innovation squared d² = yᵀ S⁻¹ y, χ² with the measurement's
+dimension when the filter is consistent (Bar-Shalom, Li & Kirubarajan 2001 §5.4.2), against
+the quantile at ``gate_probability``: a reading over the gate is rejected and counted. The
+covariance update is Joseph's form P⁺ = (I − KH) P (I − KH)ᵀ + K R Kᵀ (Bar-Shalom et al. 2001
+ch. 5; the form Fossen's MSS INS filters use), P symmetrised once per step. With exact models
+the filter is consistent in the NEES sense of Bar-Shalom et al. §5.4.2 (``test/test_ekf.py``).
+
+Initialisation: p from the initial fix with σ_0 on every axis; ν = 0 with σ 0.5 m/s; ψ = ψ_m
+of the first IMU reading with variance σ_ψ² + σ_ψb² and covariance −σ_ψb² with b_ψ (the
+measured heading ψ + b_ψ is known to σ_ψ); b_g, b_ψ, s zero with their σ. The first DVL and
+depth readings are taken without the gate (the priors, 0.5 m/s and σ_0, are not a test of
+them). The first IMU reading initialises ψ and is not also used as a heading measurement;
+nothing is propagated or corrected before it. ``distance`` is the horizontal path length of
+the prediction steps (fix corrections are not travel), like ``DeadReckoning.distance``. The
+output is the
+plant's 12-state [u v w p q r N E D φ θ ψ]: ν̂, the IMU rates with r − b̂_g, p̂, the AHRS φ θ
+and ψ̂ in (−π, π].
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy.stats import chi2
+
+from auv_dynamics.kinematics import rotation_matrix
+from auv_dynamics.sensors import ATMOSPHERE_PA
+from auv_msgs_py.types import DepthReading, DvlReading, FixReading, ImuReading
+
+#: the absolute-position aids the filter can read
+AIDS = ('usbl', 'gps')
+#: 1σ of the velocity until the first DVL reading, m/s
+INITIAL_VELOCITY_SIGMA = 0.5
+_TAU = 2.0 * math.pi
+_N = 12  # state dimension
+
+
+def _flat(*entries: tuple[int, int]) -> np.ndarray:
+    """Row-major flat indices of (row, column) entries of an _N × _N matrix."""
+    return np.array([r * _N + c for r, c in entries])
+
+
+# the entries of F that change each step: ∂p/∂ν (9), ∂p/∂ψ (2), ∂ν/∂ν off-diagonal (6), ∂ν/∂b_g (2),
+# ∂ψ/∂b_g (1)
+_F_INDEX = _flat((0, 3), (0, 4), (0, 5), (1, 3), (1, 4), (1, 5), (2, 3), (2, 4), (2, 5), (0, 6), (1, 6),
+                 (3, 4), (3, 5), (4, 3), (4, 5), (5, 3), (5, 4), (3, 7), (4, 7), (6, 7))
+# the entries of Q that change each step: the ν block (9) and ψ (1)
+_Q_INDEX = _flat((3, 3), (3, 4), (3, 5), (4, 3), (4, 4), (4, 5), (5, 3), (5, 4), (5, 5), (6, 6))
+# pose covariance [N E D φ θ ψ] ← P rows/columns [N E D ψ]
+_POSE_FROM = np.ix_((0, 1, 2, 6), (0, 1, 2, 6))
+_POSE_TO = np.ix_((0, 1, 2, 5), (0, 1, 2, 5))
+
+
+def wrap(angle: float) -> float:
+    """``angle`` in (−π, π]."""
+    return math.pi - (math.pi - angle) % _TAU
+
+
+@dataclass(frozen=True)
+class EkfParams:
+    """Initial fix and noise of the sensors the filter reads (SI, rad; white σ per sample)."""
+
+    initial_position: tuple[float, float, float]   # NED, m
+    initial_sigma: float = 0.5                     # m, 1σ of the initial fix (every axis)
+    rho_g: float = 1025.0 * 9.81                   # Pa/m
+    gravity: float = 9.81                          # m/s²
+    accel_sigma: float = 0.02                      # m/s², white, per IMU sample
+    velocity_process_sigma: float = 0.01           # m/s²/√Hz, model inflation on ν̇
+    position_process_sigma: float = 0.0            # m/√s, horizontal, unmodelled slow velocity errors
+    gyro_sigma: float = 0.001                      # rad/s, white, per IMU sample
+    gyro_bias_sigma: float = 0.0005                # rad/s, initial 1σ of b_g
+    gyro_bias_walk: float = 1e-5                   # rad/s/√s
+    heading_sigma: float = 0.002                   # rad, AHRS heading white noise
+    attitude_sigma: float = 0.002                  # rad, AHRS roll and pitch white noise
+    heading_bias_sigma: float = 0.0                # rad, steady 1σ of b_ψ
+    heading_bias_tau: float = math.inf             # s
+    heading_deviation_sigma: float = 0.0           # rad, prior 1σ of each compass deviation amplitude B, C
+    dvl_sigma: float = 0.01                        # m/s, white
+    dvl_bias_sigma: float = 0.0                    # m/s, unmodelled offset, added to R
+    dvl_scale_sigma: float = 0.0                   # 1σ of s
+    depth_sigma: float = 0.05                      # m
+    usbl_latency: float = 0.0                      # s
+    gps_latency: float = 0.0                       # s
+    gate_probability: float = 0.999
+    aids: tuple[str, ...] = ()                     # subset of ('usbl', 'gps') the scenario carries
+
+
+class ExtendedKalmanFilter:
+    """IMU-driven EKF over [N E D u v w ψ b_g b_ψ s B C] (module docstring). ``reads`` the inputs,
+    ``rejected`` the readings over the gate per sensor ('heading', 'dvl', 'depth', each aid),
+    ``fixes`` the fixes accepted per aid, ``distance`` the path length of the estimate (m)."""
+
+    def __init__(self, params: EkfParams, control_period: float) -> None:
+        unknown = [a for a in params.aids if a not in AIDS]
+        if unknown:
+            raise ValueError(f'EKF aids {unknown} unknown: expected a subset of {AIDS}')
+        noises = (params.heading_sigma, params.depth_sigma, params.dvl_sigma + params.dvl_bias_sigma)
+        if not min(noises) > 0.0:
+            raise ValueError('EKF: heading_sigma, depth_sigma and dvl_sigma (or dvl_bias_sigma) must be > 0 '
+                             '(a measurement without noise makes its innovation covariance singular)')
+        if not (control_period > 0.0 and 0.0 < params.gate_probability <= 1.0):
+            raise ValueError(f'EKF: control_period {control_period} must be > 0 and gate_probability '
+                             f'{params.gate_probability} in (0, 1]')
+        self.params = params
+        self.reads = ('imu', 'dvl', 'depth', *params.aids)
+        self._latency = {'usbl': params.usbl_latency, 'gps': params.gps_latency}
+        self._period = control_period
+        self._gate1 = float(chi2.ppf(params.gate_probability, 1))
+        self._gate3 = float(chi2.ppf(params.gate_probability, 3))
+        self._r_dvl = params.dvl_sigma**2 + params.dvl_bias_sigma**2
+        self._x = np.zeros(_N)
+        self._x[0:3] = params.initial_position
+        self._P = np.zeros((_N, _N))
+        self._F = np.eye(_N)
+        self._Q = np.zeros((_N, _N))
+        self._I = np.eye(_N)
+        self._A = np.empty((_N, _N))      # I − KH of an update
+        self._T = np.empty((_N, _N))      # scratch product
+        self._H3 = np.zeros((3, _N))
+        self._h_heading = np.zeros(_N)
+        self._h_heading[6] = self._h_heading[8] = 1.0
+        self._h_depth = np.zeros(_N)
+        self._h_depth[2] = 1.0
+        self._step = math.nan             # T of the constants in F and Q
+        self._q_nu = self._q_psi = self._q_tilt = 0.0
+        self._started = False
+        self._steps = 0                   # control steps since the last IMU reading
+        self._tilt = (0.0, 0.0)           # (φ, θ) of the latest IMU reading
+        self._rates = (0.0, 0.0, 0.0)
+        self._ungated = {'dvl', 'depth'}
+        self.rejected = dict.fromkeys(('heading', 'dvl', 'depth', *params.aids), 0)
+        self.fixes = dict.fromkeys(params.aids, 0)
+        self.distance = 0.0
+
+    def update(self, readings: Mapping[str, Any]) -> list[float]:
+        """Fold in the readings of one control step (absent or None: not due) and return x̂_k."""
+        imu: ImuReading | None = readings.get('imu')
+        self._steps += 1
+        if imu is not None:
+            if self._started:
+                self._predict(imu, self._steps * self._period)
+                self._heading(imu.attitude[2])
+            else:
+                self._start(imu)
+            self._steps = 0
+        if self._started:
+            dvl: DvlReading | None = readings.get('dvl')
+            if dvl is not None and dvl.valid:
+                self._dvl(dvl.velocity)
+            depth: DepthReading | None = readings.get('depth')
+            if depth is not None:
+                self._depth((depth.pressure - ATMOSPHERE_PA) / self.params.rho_g)
+            for name in self.params.aids:
+                fix: FixReading | None = readings.get(name)
+                if fix is not None and fix.valid:
+                    self._fix(name, fix)
+            P, T = self._P, self._T
+            np.add(P, P.T, out=T)
+            np.multiply(T, 0.5, out=P)
+        n, e, d, u, v, w, psi, bg = self._x[:8].tolist()
+        p, q, r = self._rates
+        return [u, v, w, p, q, r - bg, n, e, d, *self._tilt, wrap(psi)]
+
+    # -- prediction ---------------------------------------------------------------------------
+
+    def _start(self, imu: ImuReading) -> None:
+        """Initialise ψ and P from the first IMU reading."""
+        pr = self.params
+        self._started = True
+        self._tilt = (imu.attitude[0], imu.attitude[1])
+        self._rates = imu.rates
+        self._x[6] = wrap(imu.attitude[2])
+        sb2 = pr.heading_bias_sigma**2
+        self._P[:] = np.diag([pr.initial_sigma**2] * 3 + [INITIAL_VELOCITY_SIGMA**2] * 3
+                             + [pr.heading_sigma**2 + sb2, pr.gyro_bias_sigma**2, sb2, pr.dvl_scale_sigma**2]
+                             + [pr.heading_deviation_sigma**2] * 2)
+        self._P[6, 8] = self._P[8, 6] = -sb2
+
+    def _set_step(self, dt: float) -> None:
+        """The constants of F and Q for an IMU interval ``dt``."""
+        pr = self.params
+        self._step = dt
+        decay = math.exp(-dt / pr.heading_bias_tau)
+        self._F[8, 8] = decay
+        self._Q[0, 0] = self._Q[1, 1] = pr.position_process_sigma**2 * dt
+        self._Q[7, 7] = pr.gyro_bias_walk**2 * dt
+        self._Q[8, 8] = pr.heading_bias_sigma**2 * (1.0 - decay * decay)
+        self._q_nu = (pr.accel_sigma * dt) ** 2 + pr.velocity_process_sigma**2 * dt
+        self._q_tilt = (pr.gravity * pr.attitude_sigma * dt) ** 2
+        self._q_psi = (pr.gyro_sigma * dt) ** 2
+
+    def _predict(self, imu: ImuReading, dt: float) -> None:
+        """Propagate x and P over ``dt`` with one IMU reading (module docstring)."""
+        if dt != self._step:
+            self._set_step(dt)
+        g = self.params.gravity
+        n, e, d, u, v, w, psi, bg, bpsi = self._x[:9].tolist()
+        r0 = rotation_matrix(*self._tilt, psi)
+        phi, theta, _ = imu.attitude
+        p, q, r = imu.rates
+        fx, fy, fz = imu.specific_force
+        self._tilt, self._rates = (phi, theta), imu.rates
+        cphi, sphi, cth, sth = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta)
+        r -= bg
+        # ν̇ = f + Rᵀgⁿ − ω×ν, ψ̇ = (q sφ + r cφ)/cθ
+        u1 = u + dt * (fx - g * sth + r * v - q * w)
+        v1 = v + dt * (fy + g * cth * sphi + p * w - r * u)
+        w1 = w + dt * (fz + g * cth * cphi + q * u - p * v)
+        psi1 = psi + dt * (q * sphi + r * cphi) / cth
+        r1 = rotation_matrix(phi, theta, psi1)
+        a0, a1, a2 = r0
+        b0, b1, b2 = r1
+        h = 0.5 * dt
+        dn = h * (a0[0] * u + a0[1] * v + a0[2] * w + b0[0] * u1 + b0[1] * v1 + b0[2] * w1)
+        de = h * (a1[0] * u + a1[1] * v + a1[2] * w + b1[0] * u1 + b1[1] * v1 + b1[2] * w1)
+        dd = h * (a2[0] * u + a2[1] * v + a2[2] * w + b2[0] * u1 + b2[1] * v1 + b2[2] * w1)
+        self._x[0:8] = (n + dn, e + de, d + dd, u1, v1, w1, wrap(psi1), bg)
+        self._x[8] = self._F[8, 8] * bpsi
+        self.distance += math.hypot(dn, de)
+        # F = I + A T at the changing entries, in _F_INDEX's order
+        self._F.reshape(-1)[_F_INDEX] = (
+            h * (a0[0] + b0[0]), h * (a0[1] + b0[1]), h * (a0[2] + b0[2]),
+            h * (a1[0] + b1[0]), h * (a1[1] + b1[1]), h * (a1[2] + b1[2]),
+            h * (a2[0] + b2[0]), h * (a2[1] + b2[1]), h * (a2[2] + b2[2]),
+            -de, dn,
+            dt * r, -dt * q, -dt * r, dt * p, dt * q, -dt * p,
+            -dt * v, dt * u, -dt * cphi / cth,
+        )
+        # Q: accelerometer + inflation on ν, tilt noise through Rᵀgⁿ, gyro noise on ψ
+        qn, qt = self._q_nu, self._q_tilt
+        c2, s2 = cth * cth, sth * sth
+        xy, xz = qt * cth * sth * sphi, qt * cth * sth * cphi
+        yz = qt * sphi * cphi * (s2 - c2)
+        self._Q.reshape(-1)[_Q_INDEX] = (
+            qn + qt * c2, xy, xz,
+            xy, qn + qt * (c2 * cphi * cphi + s2 * sphi * sphi), yz,
+            xz, yz, qn + qt * (c2 * sphi * sphi + s2 * cphi * cphi),
+            self._q_psi / c2,
+        )
+        P, F, T = self._P, self._F, self._T
+        np.matmul(F, P, out=T)
+        np.matmul(T, F.T, out=P)
+        P += self._Q
+
+    # -- measurement updates ------------------------------------------------------------------
+
+    def _scalar(self, name: str, y: float, h: np.ndarray, r: float) -> bool:
+        """Gate and apply a one-row measurement: innovation ``y``, H = ``h``, variance ``r``."""
+        P, A, T = self._P, self._A, self._T
+        ph = P @ h
+        s = float(h @ ph) + r
+        if y * y > self._gate1 * s and name not in self._ungated:
+            self.rejected[name] += 1
+            return False
+        self._ungated.discard(name)
+        k = ph / s
+        np.multiply(k[:, None], h, out=A)
+        np.subtract(self._I, A, out=A)
+        np.matmul(A, P, out=T)
+        np.matmul(T, A.T, out=P)
+        np.multiply(k[:, None], k * r, out=T)
+        P += T
+        self._x += k * y
+        return True
+
+    def _vector(self, name: str, y: tuple[float, float, float], r: float) -> bool:
+        """Gate and apply a three-row measurement: innovation ``y``, H = ``_H3``, R = ``r`` I₃."""
+        P, A, T, H = self._P, self._A, self._T, self._H3
+        pht = P @ H.T
+        (s00, s01, s02), (_, s11, s12), (_, _, s22) = (H @ pht).tolist()
+        s00 += r
+        s11 += r
+        s22 += r
+        # S⁻¹ by cofactors (S symmetric)
+        c00, c01, c02 = s11 * s22 - s12 * s12, s02 * s12 - s01 * s22, s01 * s12 - s02 * s11
+        det = s00 * c00 + s01 * c01 + s02 * c02
+        c11, c12, c22 = s00 * s22 - s02 * s02, s01 * s02 - s00 * s12, s00 * s11 - s01 * s01
+        y0, y1, y2 = y
+        z0 = (c00 * y0 + c01 * y1 + c02 * y2) / det
+        z1 = (c01 * y0 + c11 * y1 + c12 * y2) / det
+        z2 = (c02 * y0 + c12 * y1 + c22 * y2) / det
+        if y0 * z0 + y1 * z1 + y2 * z2 > self._gate3 and name not in self._ungated:
+            self.rejected[name] += 1
+            return False
+        self._ungated.discard(name)
+        k = pht @ np.array(((c00, c01, c02), (c01, c11, c12), (c02, c12, c22))) / det
+        np.matmul(k, H, out=A)
+        np.subtract(self._I, A, out=A)
+        np.matmul(A, P, out=T)
+        np.matmul(T, A.T, out=P)
+        P += (r * k) @ k.T
+        self._x += pht @ (z0, z1, z2)
+        return True
+
+    def _heading(self, measured: float) -> None:
+        """AHRS heading: h = ψ + b_ψ + B sin ψ + C cos ψ (the compass's one-cycle deviation)."""
+        x, h = self._x, self._h_heading
+        psi, b, c = x[6], x[10], x[11]
+        sp, cp = math.sin(psi), math.cos(psi)
+        h[6], h[10], h[11] = 1.0 + b * cp - c * sp, sp, cp
+        self._scalar('heading', wrap(measured - psi - x[8] - b * sp - c * cp), h, self.params.heading_sigma**2)
+        x[6] = wrap(x[6])
+
+    def _dvl(self, z: tuple[float, float, float]) -> None:
+        """Bottom-lock velocity: h = (1+s)ν."""
+        x, H = self._x, self._H3
+        u, v, w, s = x[3], x[4], x[5], x[9]
+        H.fill(0.0)
+        H[0, 3] = H[1, 4] = H[2, 5] = 1.0 + s
+        H[:, 9] = u, v, w
+        self._vector('dvl', (z[0] - (1.0 + s) * u, z[1] - (1.0 + s) * v, z[2] - (1.0 + s) * w), self._r_dvl)
+
+    def _depth(self, z: float) -> None:
+        """Pressure depth: h = D."""
+        self._scalar('depth', z - self._x[2], self._h_depth, self.params.depth_sigma**2)
+
+    def _fix(self, name: str, fix: FixReading) -> None:
+        """Position fix of latency L: h = p − L R ν."""
+        n, e, d, u, v, w, psi = self._x[:7].tolist()
+        lat = self._latency[name]
+        rot = rotation_matrix(*self._tilt, psi)
+        vn = [row[0] * u + row[1] * v + row[2] * w for row in rot]
+        H = self._H3
+        H.fill(0.0)
+        H[0, 0] = H[1, 1] = H[2, 2] = 1.0
+        H[:, 3:6] = rot
+        H[:, 3:6] *= -lat
+        H[0:2, 6] = lat * vn[1], -lat * vn[0]
+        fn, fe, fd = fix.position
+        innovation = (fn - n + lat * vn[0], fe - e + lat * vn[1], fd - d + lat * vn[2])
+        if self._vector(name, innovation, fix.sigma**2):
+            self.fixes[name] += 1
+
+    # -- outputs ------------------------------------------------------------------------------
+
+    def state(self) -> np.ndarray:
+        """A copy of x̂ = [N E D u v w ψ b_g b_ψ s B C]."""
+        return self._x.copy()
+
+    def state_covariance(self) -> np.ndarray:
+        """A copy of the 10×10 P, in x̂'s order."""
+        return self._P.copy()
+
+    def position_covariance(self) -> tuple[float, float, float]:
+        """(P_NN, P_NE, P_EE) of the horizontal position, m² (for NEES)."""
+        P = self._P
+        return float(P[0, 0]), float(P[0, 1]), float(P[1, 1])
+
+    def covariance(self) -> list[float]:
+        """6×6 pose covariance, row-major, NED/FRD order [N E D φ θ ψ]: position and heading
+        blocks from P; φ and θ (inputs, not states) with the AHRS's roll/pitch σ², no cross terms."""
+        cov = np.zeros((6, 6))
+        cov[_POSE_TO] = self._P[_POSE_FROM]
+        cov[3, 3] = cov[4, 4] = self.params.attitude_sigma**2
+        return cov.ravel().tolist()
+
+    def status(self) -> dict[str, str]:
+        """What /nav/status reports besides the source and counters: horizontal σ (m), distance
+        travelled by the estimate (m), b̂_ψ (deg), ŝ, b̂_g (rad/s), and the readings rejected at
+        the gate (and the fixes accepted) per sensor."""
+        P, x = self._P, self._x
+        out = {
+            'sigma': f'{math.sqrt(P[0, 0] + P[1, 1]):.3f}',
+            'distance': f'{self.distance:.2f}',
+            'heading_bias_deg': f'{math.degrees(x[8]):.3f}',
+            'dvl_scale': f'{x[9]:.5f}',
+            'gyro_bias': f'{x[7]:.2e}',
+        }
+        for name, count in self.rejected.items():
+            out[f'rejected_{name}'] = str(count)
+        for name, count in self.fixes.items():
+            out[f'fixes_{name}'] = str(count)
+        return out
