@@ -116,6 +116,23 @@ def test_shipped_specs_are_valid() -> None:
     cross = load_spec('cross_table')
     assert cross.cross and len(cross.seeds) == 20 and cross.seas == ('calm', 'current', 'waves')
     assert yaml.safe_load(Path(cross.source).read_text())['name'] == 'cross_table'
+    nav = load_spec('navigation')
+    assert nav.size == 3 * 3 * 3 * 2 * 10
+
+
+def test_a_grid_of_whole_sections_is_recorded_as_json_and_grouped_by_its_point() -> None:
+    """A grid value that is a mapping (a whole sensors or navigation section) is one Parquet-safe
+    column of its JSON, and the report groups the runs by grid point, labelled in flow style."""
+    from auv_campaign.report import _groups
+    from auv_campaign.worker import identity
+
+    runs = expand(load_spec('navigation'))
+    rows = [identity(r, 'navigation') for r in runs[:40]]
+    assert rows[0]['param.sensors'] == '{"preset": "nav_grade", "usbl": {}}'
+    labels = [g.label for g in _groups([{**r, 'sea': r['sea']} for r in rows])]
+    assert labels[0] == ('gao2012_s_route (sensors={preset: nav_grade, usbl: {}}, navigation={type: dead_reckoning}, '
+                         'rate_share=0.0) / calm')
+    assert len(labels) == len(set(labels))
 
 
 @pytest.mark.parametrize(('argv', 'message'), [

@@ -30,19 +30,23 @@ def test_all_seven_legs_in_order_with_a_bounded_cross_track_error(sea: str) -> N
     assert res.complete and m.reached == (1, 2, 3, 4, 5, 6, 7)
     # In waves at 6 m the orbital velocity swings the speed through the water by ±0.3 m/s (5th to
     # 95th percentile 0.78-1.40 m/s) and the rudder's authority with it (∝ u_r²): the errors grow.
-    short_max, long_rms = (3.5, 1.2) if sea == 'waves' else (3.0, 1.0)
+    # The rate-bounded layers, wide in waves, let the 60 m turn legs overshoot by up to ~4 m.
+    short_max, long_rms = (4.5, 1.2) if sea == 'waves' else (3.0, 1.0)
     for leg in m.legs:
         assert leg.samples > 50 and leg.max < short_max, leg  # bounded on every leg once the turn is over
     for leg in (m.legs[i - 1] for i in LONG_LEGS):
         assert leg.rms < long_rms and leg.max < 2.5, leg
-    assert m.drift_percent < 0.5  # DVL/IMU dead reckoning
+    assert m.drift_percent < 0.1  # the EKF on the USBL fixes
+    rudder = res.limiter.stats[0]
+    assert rudder.rate_fraction < 0.05   # the rate-bounded boundary layers: no chatter at the rate limit
 
 
 def test_calm_water_cross_track_error_is_well_under_a_metre() -> None:
     _, m = _run('calm')
     for leg in (m.legs[i - 1] for i in LONG_LEGS):
         assert leg.rms < 0.7 and leg.max < 1.2, leg   # truth, navigation error included
-        assert leg.nav_rms < 0.15, leg                 # what the controller regulates
+        # what the controller regulates: the rate-bounded layers leave a band of 0.1-0.2 m round the path
+        assert leg.nav_rms < 0.25, leg
 
 
 def test_current_and_waves_make_the_tracking_a_little_worse() -> None:

@@ -5,7 +5,8 @@ description: >-
   between 700 and 800 m — with the cross-track-error / line-of-sight rudder SMC and the
   single-input multi-state stern-plane SMC, dead reckoning, at 1.5 m/s (n = 125 rad/s).
 vehicle: nps_auv2
-sensors: {preset: tactical}   # tactical-grade AHRS + 600 kHz DVL (config/sensors.yaml)
+# tactical-grade AHRS + 600 kHz DVL (config/sensors.yaml); dead reckoning as the paper
+sensors: {preset: tactical}
 sea: calm
 seed: 1
 time_limit: 1500.0
