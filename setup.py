@@ -39,7 +39,7 @@ setup(
     version='0.1.0',
     packages=find_packages(include=[f'{p}*' for p in PACKAGES]),
     data_files=_data_files(),
-    install_requires=['setuptools', 'numpy', 'pyyaml', 'mcap', 'rosbags', 'matplotlib', 'numba', 'distributed',
+    install_requires=['setuptools', 'numpy', 'scipy', 'pyyaml', 'mcap', 'rosbags', 'matplotlib', 'numba', 'distributed',
                       'pyarrow', 'tqdm'],
     zip_safe=True,
     python_requires='>=3.11',

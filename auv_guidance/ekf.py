@@ -2,7 +2,7 @@
 
 A direct (total-state), discrete-time EKF (Fossen 2021, ch. 13: the discrete-time extended
 Kalman filter; ch. 14: aided inertial navigation, the IMU as the process model): the IMU drives
-the prediction once per IMU sample, the other sensors correct it when they report. State (10)
+the prediction once per IMU sample, the other sensors correct it when they report. State (12)
 
     x = [N, E, D, u, v, w, ψ, b_g, b_ψ, s, B, C]
 
@@ -401,7 +401,7 @@ class ExtendedKalmanFilter:
         return self._x.copy()
 
     def state_covariance(self) -> np.ndarray:
-        """A copy of the 10×10 P, in x̂'s order."""
+        """A copy of the 12×12 P, in x̂'s order."""
         return self._P.copy()
 
     def position_covariance(self) -> tuple[float, float, float]:
