@@ -2,10 +2,12 @@
 
 Prints figures measured in this one run (machines here are noisy: compare ratios, not
 absolute numbers across runs). Targets: ≥ 400x real time for the NPS AUV II with sensors, and
-the gao2012_s_route closed loop ≥ 450x real time per core in every sea.
+the gao2012_s_route closed loop ≥ 450x real time per core in every sea — met with dead reckoning;
+its EKF (12 states, numpy) costs about as much as the rest of the loop, 350-430x.
 
 The figures exclude numba's start-up (a first short run). The S-route runs with the compiled
-kernels (``auv_dynamics.jit``): its whole route (best of three), and its first ``SPAN`` s here
+kernels (``auv_dynamics.jit``): its whole route (best of three) with its EKF and with dead
+reckoning, and its first ``SPAN`` s here
 and, in a subprocess with ``NUMBA_DISABLE_JIT=1``, interpreted (the ratio). The compile time is
 that of the first short run of a fresh process with an empty cache (``NUMBA_CACHE_DIR`` a new
 directory), numba's start-up included; the start-up time that of a second fresh process, the
@@ -25,6 +27,8 @@ from auv_config.scenario import load_scenario
 from auv_sim.headless import run_headless
 
 SEAS = ('calm', 'current', 'waves')
+#: the S-route navigated as the paper does, for the EKF's cost
+DEAD_RECKONING = 'command_source.navigation={type: dead_reckoning}'
 #: seconds of the S-route timed interpreted (and compiled, for the ratio)
 SPAN = 60.0
 _INTERPRETED = f'''
@@ -76,7 +80,8 @@ def s_route() -> None:
     interpreted = json.loads(_python(_INTERPRETED, NUMBA_DISABLE_JIT='1'))
     for sea in SEAS:
         sc = load_scenario('gao2012_s_route', sea=sea)
-        best = span = float('inf')
+        dead = load_scenario('gao2012_s_route', sea=sea, sets=(DEAD_RECKONING,))
+        best = span = best_dr = float('inf')
         for _ in range(3):
             start = time.perf_counter()
             res = run_headless(sc)
@@ -84,9 +89,14 @@ def s_route() -> None:
             start = time.perf_counter()
             run_headless(sc, duration=SPAN)
             span = min(span, time.perf_counter() - start)
+            start = time.perf_counter()
+            res_dr = run_headless(dead)
+            best_dr = min(best_dr, time.perf_counter() - start)
         print(f'headless gao2012_s_route sea={sea:8s}: {res.t[-1] / best:6.0f}x real time compiled '
               f'({res.t[-1]:.0f} s sim in {best:.2f} s); first {SPAN:g} s: {SPAN / span:5.0f}x compiled, '
-              f'{SPAN / interpreted[sea]:5.1f}x interpreted, ratio {interpreted[sea] / span:5.1f}')
+              f'{SPAN / interpreted[sea]:5.1f}x interpreted, ratio {interpreted[sea] / span:5.1f}; '
+              f'with dead reckoning {res_dr.t[-1] / best_dr:6.0f}x (the EKF costs {best / res.t[-1] * 1e3:.2f} '
+              f'against {best_dr / res_dr.t[-1] * 1e3:.2f} ms per sim second)')
 
 
 def main() -> None:
