@@ -107,6 +107,11 @@ def list_presets() -> list[str]:
     return sorted(_preset_data())
 
 
+def preset_description(name: str) -> str:
+    """The description of suite ``name``, on one line."""
+    return ' '.join(str(_preset_data()[name].get('description', '')).split())
+
+
 def preset_spec(name: str, kind: str) -> SensorSpec:
     """The spec of sensor ``kind`` in suite ``name`` (the kind's defaults, an exact sensor, where
     the suite is silent or there is none: '')."""

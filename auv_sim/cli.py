@@ -16,6 +16,7 @@ from auv_bag.errors import BagError, BagReadError
 from auv_campaign.errors import CampaignError
 from auv_config.errors import ConfigError
 from auv_config.scenario import MODES, Scenario, list_scenarios, load_scenario
+from auv_config.sensors import list_presets, preset_description
 from auv_dynamics.errors import DivergenceError
 from auv_msgs_py.node_kinds import RECORDER
 from auv_ros.domains import DomainError
@@ -224,11 +225,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == 'list':
             for name in list_scenarios():
                 print(f'{name:20s} {load_scenario(name).description}')
+            print('\nsensor suites (config/sensors.yaml; a scenario takes one with sensors: {preset: NAME}):')
+            for name in list_presets():
+                print(f'{name:20s} {preset_description(name)}')
             return 0
         if args.command == 'check':
             scenario = load_scenario(args.scenario, sea=args.sea, seed=args.seed, sets=args.sets)
             print(f'{scenario.name}: valid ({scenario.vehicle.name}, sea {scenario.sea.name}, '
-                  f'seed {scenario.seed}, nodes {", ".join(scenario.nodes)})')
+                  f'seed {scenario.seed}, sensors {scenario.sensor_preset or "exact"}: '
+                  f'{", ".join(x.kind for x in scenario.sensors)}, nodes {", ".join(scenario.nodes)})')
             return 0
         if args.command == 'analyze':
             return _analyze(args.bag, args.out, args.format)

@@ -12,7 +12,7 @@
 nav_grade:
   description: >-
     Navigation grade, the AUV-HM1's class (Guo et al. 2003 §6: a fibre-optic gyro and a 300 kHz
-    DVL): north-seeking FOG AHRS (iXblue PHINS / Kearfott SeaNav class), 300 kHz phased-array DVL
+    DVL): north-seeking FOG AHRS (iXblue PHINS / Kearfott SeaNav class), 300 kHz DVL
     (Teledyne RDI Workhorse Navigator 300), quartz pressure sensor (Paroscientific 8000 series).
   imu:
     # roll/pitch 0.01 deg dynamic; heading 0.1 deg sec(latitude) at 45 deg N as a slow error

@@ -51,9 +51,18 @@ def test_reindex_of_no_bag_is_one_line(place: Path, capsys: pytest.CaptureFixtur
 
 def test_check_says_valid_in_one_line(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(['check', 'gao2012_3d', '--sea', 'current+waves']) == 0
-    assert capsys.readouterr().out == ('gao2012_3d: valid (nps_auv2, sea current+waves, seed 1, nodes plant, '
-                                       'navigator, waypoint_switcher, guidance, heading_controller, '
-                                       'depth_controller, limiter, recorder)\n')
+    assert capsys.readouterr().out == ('gao2012_3d: valid (nps_auv2, sea current+waves, seed 1, sensors tactical: '
+                                       'imu, dvl, depth, nodes plant, navigator, waypoint_switcher, guidance, '
+                                       'heading_controller, depth_controller, limiter, recorder)\n')
+
+
+def test_list_names_the_scenarios_and_the_sensor_suites(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(['list']) == 0
+    out = capsys.readouterr().out
+    assert out.startswith('drift ') and '\nsensor suites (config/sensors.yaml' in out
+    suites = out.split('sensor suites')[1].splitlines()[1:]
+    assert [line.split()[0] for line in suites] == ['low_cost', 'nav_grade', 'tactical']
+    assert suites[1].split(maxsplit=1)[1].startswith("Navigation grade, the AUV-HM1's class")
 
 
 def test_a_diverging_plant_is_one_line_not_a_traceback(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
