@@ -263,7 +263,8 @@ def load_scenario(
     if seed is not None and (seed < 0 or seed >= 2**32):
         raise ConfigError(f'seed: must be an integer in [0, 2^32), got {seed}')
     initial = _initial(f.sub('initial', {}), vehicle)
-    sensors = tune_sensors(f.sub('sensors', {}), vehicle.sensor_preset, vehicle.sensors, timing.control_period)
+    preset, sensors = tune_sensors(f.sub('sensors', {}), vehicle.sensor_preset, vehicle.sensors,
+                                   timing.control_period)
     gnc = parse_gnc(source, vehicle, initial, time_limit, timing.control_period, sensors) if kind == 'gnc' else None
     if gnc is not None and not f.has('obstacles'):
         for plane, inputs in gnc.controller_inputs.items():
@@ -282,8 +283,8 @@ def load_scenario(
         timing=_stall_steps(f.sub('timing', {}), timing, gnc),
         initial=initial,
         sensors=sensors,
-        sensor_preset=f.sub('sensors', {}).raw('preset', vehicle.sensor_preset),
-        water_depth=f.number('water_depth', math.inf, low=0.0, high=DEPTH_M) if f.has('water_depth') else math.inf,
+        sensor_preset=preset,
+        water_depth=f.number('water_depth', low=0.0, high=DEPTH_M) if f.has('water_depth') else math.inf,
         nodes=_nodes(f, kind, gnc, {'obstacles'} if f.has('obstacles') else set()),
         open_loop=_open_loop(source, vehicle, time_limit) if kind == 'open_loop' else None,
         gnc=gnc,

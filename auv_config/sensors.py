@@ -143,10 +143,10 @@ def parse_vehicle_sensors(f: Fields) -> tuple[str, tuple[SensorSpec, ...]]:
 
 
 def tune_sensors(f: Fields, preset: str, carried: tuple[SensorSpec, ...],
-                 control_period: float) -> tuple[SensorSpec, ...]:
-    """A scenario's sensors: the vehicle's (in suite ``preset`` unless the scenario names another;
-    the rates stay the vehicle's) with the scenario's changes, then the aids it adds; every rate
-    a whole number of control periods."""
+                 control_period: float) -> tuple[str, tuple[SensorSpec, ...]]:
+    """A scenario's suite and sensors: the vehicle's (in suite ``preset`` unless the scenario
+    names another; the rates stay the vehicle's) with the scenario's changes, then the aids it
+    adds; every rate a whole number of control periods."""
     kinds = tuple(s.kind for s in carried)
     f.only(('preset', *kinds, *(a for a in AIDS if a not in kinds)))
     if f.has('preset'):
@@ -160,5 +160,5 @@ def tune_sensors(f: Fields, preset: str, carried: tuple[SensorSpec, ...],
             where = f.sub(spec.kind).where('rate') if f.has(spec.kind) else f'vehicle sensors.{spec.kind}.rate'
             raise ConfigError(f'{where}: period must be a whole multiple of control_period '
                               f'({control_period:g} s); got {spec.rate:g} Hz')
-    return tuned
+    return preset, tuned
 

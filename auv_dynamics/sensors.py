@@ -17,10 +17,9 @@ messages.
   through a mounting misalignment (small rotation drawn once per run), with one scale factor
   for the three axes (a Doppler shift gives velocity in units of the sound speed assumed at the
   transducer: an error in it scales every beam alike; Brumley et al. 1991, IEEE J. Ocean. Eng.
-  16(4), 402-407). It loses bottom lock
-  above its maximum altitude over the seabed, out of the water, and in random dropouts
-  (Poisson onsets at ``dropout_rate``, exponential durations of mean ``dropout_duration``);
-  a ping without lock is a reading with ``valid`` False.
+  16(4), 402-407). It loses bottom lock above its maximum altitude over the seabed, out of the
+  water, and in random dropouts (Poisson onsets at ``dropout_rate``, exponential durations of
+  mean ``dropout_duration``); a ping without lock is a reading with ``valid`` False.
 * Depth: absolute pressure p = p_atm + ρ g D (Pa).
 * USBL (or LBL) fix: the transponder's position as the ship's transceiver sees it, with noise
   σ(r) = √(σ_0² + (k r)²) growing with slant range r (k the datasheet's "% of slant range"),

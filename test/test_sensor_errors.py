@@ -104,8 +104,8 @@ def test_a_dvl_misalignment_rotates_the_velocity_it_sees() -> None:
     angles = []
     for seed in range(400):
         dvl = Dvl(DvlSpec(misalignment=0.01), np.random.default_rng(seed), ENV)
-        u, v, _ = dvl.read(Body([1.0] + [0.0] * 11)).velocity
-        assert math.isclose(math.hypot(u, v, _), 1.0, rel_tol=1e-12)  # a rotation: the speed is kept
+        u, v, w = dvl.read(Body([1.0] + [0.0] * 11)).velocity
+        assert math.isclose(math.hypot(u, v, w), 1.0, rel_tol=1e-12)  # a rotation: the speed is kept
         angles.append(math.atan2(v, u))
         assert math.isclose(angles[-1], -dvl.misalignment[2], abs_tol=1e-3)
     assert abs(np.std(angles) / 0.01 - 1.0) < 0.1
@@ -214,3 +214,5 @@ def test_bad_sensor_fields_name_the_field_and_range(sensors: dict, message: str)
     sc = load_scenario('gao2012_s_route')
     with pytest.raises(ConfigError, match='^' + message.replace('[', r'\[').replace(']', r'\]')):
         tune_sensors(Fields(sensors, 'scenario.sensors'), sc.vehicle.sensor_preset, sc.vehicle.sensors, 0.05)
+    assert tune_sensors(Fields({'preset': 'low_cost'}, 'scenario.sensors'), sc.vehicle.sensor_preset,
+                        sc.vehicle.sensors, 0.05)[0] == 'low_cost'
