@@ -1,5 +1,5 @@
-"""The parts the adaptive sliding-mode laws of Nguyen et al. 2020 share (``nguyen_pitch``, eqs.
-(12)-(22), and ``nguyen_speed``, eqs. (23)-(36)): the robust adaptive effort, the adaptation law
+"""The parts the adaptive sliding-mode laws of Nguyen et al. 2020 share (``backstepping_pitch``, eqs.
+(12)-(22), and ``adaptive_speed``, eqs. (23)-(36)): the robust adaptive effort, the adaptation law
 with parameter projection, the gain condition, a command filter for the reference and its
 derivatives, and the filtered differences that stand in for measured accelerations.
 

@@ -62,7 +62,7 @@ dimension when the filter is consistent (Bar-Shalom, Li & Kirubarajan 2001 §5.4
 the quantile at ``gate_probability``: a reading over the gate is rejected and counted. The
 covariance update is Joseph's form P⁺ = (I − KH) P (I − KH)ᵀ + K R Kᵀ (Bar-Shalom et al. 2001
 ch. 5; the form Fossen's MSS INS filters use), P symmetrised once per step. With exact models
-the filter is consistent in the NEES sense of Bar-Shalom et al. §5.4.2 (``test/test_ekf.py``).
+the filter is consistent in the NEES sense of Bar-Shalom et al. §5.4.2 (``test/unit/auv_guidance/test_ekf.py``).
 
 Initialisation: p from the initial fix with σ_0 on every axis; ν = 0 with σ 0.5 m/s; ψ = ψ_m
 of the first IMU reading with variance σ_ψ² + σ_ψb² and covariance −σ_ψb² with b_ψ (the

@@ -34,33 +34,33 @@ def _names(*topics: tp.Topic) -> tuple[str, ...]:
 
 
 def _controller(plane: str, state: tp.Topic) -> NodeKind:
-    return NodeKind(f'{plane}_controller', 'auv_control.nodes.controller_node',
+    return NodeKind(f'{plane}_controller', 'auv_ros.nodes.controller_node',
                     _names(tp.CONTROL_COMMAND, state), _names(tp.NAV_ODOM, tp.GUIDANCE_STATE), 'gnc', plane,
                     main=f'{plane}_main', cls=f'{plane.upper()}_NODE')
 
 
 KINDS: dict[str, NodeKind] = {k.name: k for k in (
-    NodeKind('plant', 'auv_dynamics.nodes.plant_node',
+    NodeKind('plant', 'auv_ros.nodes.plant_node',
              _names(tp.CLOCK, tp.TRUTH_ODOM, tp.IMU, tp.DVL, tp.DEPTH, tp.USBL, tp.GPS, tp.OBSTACLE_SENSOR,
                     tp.CURRENT, tp.WAVE_ELEVATION, tp.ACTUATOR_STATE, tp.PLANT_STATUS),
              _names(tp.ACTUATOR_COMMAND, tp.MISSION_STATUS)),
-    NodeKind('open_loop', 'auv_control.nodes.open_loop_node', _names(tp.CONTROL_COMMAND, tp.MISSION_STATUS),
+    NodeKind('open_loop', 'auv_ros.nodes.open_loop_node', _names(tp.CONTROL_COMMAND, tp.MISSION_STATUS),
              _names(tp.CLOCK), 'open_loop'),
-    NodeKind('navigator', 'auv_guidance.nodes.navigator_node', _names(tp.NAV_ODOM, tp.NAV_STATUS),
+    NodeKind('navigator', 'auv_ros.nodes.navigator_node', _names(tp.NAV_ODOM, tp.NAV_STATUS),
              _names(tp.IMU, tp.DVL, tp.DEPTH, tp.USBL, tp.GPS), 'gnc'),
-    NodeKind('waypoint_switcher', 'auv_guidance.nodes.waypoint_switcher_node',
+    NodeKind('waypoint_switcher', 'auv_ros.nodes.waypoint_switcher_node',
              _names(tp.GUIDANCE_LEG, tp.MISSION_PATH, tp.MISSION_STATUS),
              _names(tp.NAV_ODOM, tp.CLOCK, tp.NAV_STATUS), 'gnc'),
-    NodeKind('guidance', 'auv_guidance.nodes.guidance_node', _names(tp.GUIDANCE_STATE, tp.GUIDANCE_REFERENCE),
+    NodeKind('guidance', 'auv_ros.nodes.guidance_node', _names(tp.GUIDANCE_STATE, tp.GUIDANCE_REFERENCE),
              _names(tp.NAV_ODOM, tp.GUIDANCE_LEG), 'gnc'),
     _controller('heading', tp.HEADING_CONTROL_STATE),
     _controller('depth', tp.DEPTH_CONTROL_STATE),
     _controller('speed', tp.SPEED_CONTROL_STATE),
-    NodeKind('obstacles', 'auv_dynamics.nodes.obstacles_node', _names(tp.WORLD_OBSTACLES), _names(tp.CLOCK),
+    NodeKind('obstacles', 'auv_ros.nodes.obstacles_node', _names(tp.WORLD_OBSTACLES), _names(tp.CLOCK),
              needs='obstacles'),
-    NodeKind('limiter', 'auv_control.nodes.limiter_node', _names(tp.ACTUATOR_COMMAND, tp.LIMITER_STATUS),
+    NodeKind('limiter', 'auv_ros.nodes.limiter_node', _names(tp.ACTUATOR_COMMAND, tp.LIMITER_STATUS),
              _names(tp.CONTROL_COMMAND, tp.MISSION_STATUS, tp.CLOCK)),
-    NodeKind('recorder', 'auv_bag.nodes.recorder_node', (), ()),
+    NodeKind('recorder', 'auv_ros.nodes.recorder_node', (), ()),
 )}
 #: the one optional kind of every graph, stopped last so it records everything
 RECORDER = 'recorder'

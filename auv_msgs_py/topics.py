@@ -1,7 +1,7 @@
 """Topic names and QoS of the contract (documented in README.md, "The message contract").
 
 QoS is described here as plain data so the recorder can write it into bag metadata;
-``auv_msgs_py.qos.to_rclpy`` turns a spec into an rclpy QoSProfile.
+``auv_ros.qos.to_rclpy`` turns a spec into an rclpy QoSProfile.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Sensor readings, the active leg of the route, the guidance state and a controller's sliding
 surface: what the nodes exchange, and what the headless runner passes between the same cores.
-The codec (``auv_msgs_py.messages``) turns these into ROS messages and back; nothing here
+The codec (``auv_ros.messages``) turns these into ROS messages and back; nothing here
 imports a core or ROS.
 """
 

@@ -39,9 +39,9 @@ from auv_config.gnc import GncConfig
 from auv_config.scenario import Scenario, load_scenario
 from auv_msgs_py import topics as tp
 from auv_msgs_py.node_kinds import RECORDER
-from auv_msgs_py.qos import to_rclpy
 from auv_msgs_py.topics import Topic
 from auv_ros import graph
+from auv_ros.qos import to_rclpy
 
 STEADY = ClockType.STEADY_TIME
 #: environment variable naming the launcher process a node watches (set by ``auv_sim.launcher``)

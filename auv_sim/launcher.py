@@ -44,8 +44,8 @@ from auv_config.scenario import Scenario
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
 from auv_msgs_py.node_kinds import KINDS, RECORDER
-from auv_msgs_py.qos import to_rclpy
 from auv_ros.domains import lease_domain
+from auv_ros.qos import to_rclpy
 from auv_ros.runtime import LAUNCHER_PID, StopSignals, close_nodes, spin_until, stop_nodes
 from auv_sim.errors import LaunchError
 

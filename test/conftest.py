@@ -6,8 +6,10 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import portable_arithmetic  # noqa: F401  (first: before numpy loads)
 import pytest
 import yaml
+from repo_paths import SCENARIOS
 
 from auv_ros.domains import lease_domain
 
@@ -15,7 +17,6 @@ os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 _SESSION_DOMAIN = lease_domain()   # held for the test session's life; the kernel frees it at exit
 os.environ['ROS_DOMAIN_ID'] = str(_SESSION_DOMAIN.domain_id)
 
-SCENARIOS = Path(__file__).resolve().parents[1] / 'config' / 'scenarios'
 
 
 @pytest.fixture

@@ -15,7 +15,7 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
 from auv_config.scenario import Scenario
-from auv_msgs_py import messages as mm
+from auv_ros import messages as mm
 from auv_sim.headless import run_headless
 from auv_sim.launcher import RunResult
 

@@ -1,8 +1,10 @@
-"""The Gao 2012 end-of-run regression record: every Gao scenario × sea at seed 1, headless.
+"""The end-of-run regression record: every shipped scenario × sea at seed 1, headless, and a set
+of them as in-process node graphs read back from their bags.
 
-``python test/regression_runs.py`` rewrites ``test/fixtures/gao2012_seed1.json`` and
-``python test/regression_runs.py --graph [SEA ...]`` the in-process graph runs of
-``gao2012_seed1_graph.json`` (only do either when a change of the arithmetic is intended and
+``python test/regression_runs.py`` rewrites the headless fixtures (``gao2012_seed1.json`` for the
+Gao scenarios, ``scenarios_seed1.json`` for every other one) and ``python test/regression_runs.py
+--graph [SEA ...]`` the in-process graph runs of ``gao2012_seed1_graph.json`` and
+``scenarios_seed1_graph.json`` (only do either when a change of the arithmetic is intended and
 explained); ``test_regression.py`` compares headless and in-process graph runs with them.
 """
 
@@ -14,12 +16,28 @@ import json
 import math
 import sys
 from pathlib import Path
+from typing import Any
 
+import portable_arithmetic  # noqa: F401  (first: before numpy loads)
+
+# isort: split
 import numpy as np
+from repo_paths import SCENARIOS as SCENARIO_DIR
 
-FIXTURE = Path(__file__).resolve().parent / 'fixtures' / 'gao2012_seed1.json'
+FIXTURES = Path(__file__).resolve().parent / 'fixtures'
+FIXTURE = FIXTURES / 'gao2012_seed1.json'
 SCENARIOS = ('gao2012_s_route', 'gao2012_z_depth', 'gao2012_3d')
+#: every other shipped scenario
+OTHERS = tuple(sorted(p.stem for p in SCENARIO_DIR.glob('*.yaml') if p.stem not in SCENARIOS))
 SEAS = ('calm', 'current', 'waves')
+#: headless fixture file → the scenarios it records (each in every sea)
+HEADLESS = {FIXTURE: SCENARIOS, FIXTURES / 'scenarios_seed1.json': OTHERS}
+#: graph fixture file → the runs it records: every Gao scenario in calm water and the waves on the
+#: shortest; one scenario of each other paper and an open-loop one in calm water
+GRAPH = {FIXTURES / 'gao2012_seed1_graph.json': (*((s, 'calm') for s in SCENARIOS), ('gao2012_z_depth', 'waves')),
+         FIXTURES / 'scenarios_seed1_graph.json': tuple((s, 'calm') for s in (
+             'guo2003_square', 'nguyen2020_dive_cruise_ascend', 'underactuated_moving_obstacle_stop',
+             'turning_circle'))}
 
 
 def digest(array: np.ndarray) -> str:
@@ -41,7 +59,8 @@ def plain(value: object) -> object:
 
 
 def record(scenario: str, sea: str) -> dict[str, object]:
-    """Metrics and trajectory hashes of one headless run."""
+    """Metrics and trajectory hashes of one headless run: the truth, the actuators and the limited
+    commands bit for bit, and a closed loop's end-of-run metrics."""
     from auv_config.scenario import load_scenario
     from auv_sim.headless import headless_metrics, run_headless
 
@@ -50,14 +69,18 @@ def record(scenario: str, sea: str) -> dict[str, object]:
     return {
         'steps': len(res.t),
         'complete': bool(res.complete),
+        'aborted': res.aborted,
         'truth_sha256': digest(res.x),
+        'actuators_sha256': digest(res.actuators),
+        'commands_sha256': digest(res.commands),
         'final_state': [float(v) for v in res.x[-1]],
-        'metrics': plain(headless_metrics(res, sc)),
+        'metrics': plain(headless_metrics(res, sc)) if sc.gnc is not None else None,
     }
 
 
 def record_graph(scenario: str, sea: str, bag: Path) -> dict[str, object]:
-    """The same record of an in-process node-graph run, read back from its bag at ``bag``."""
+    """The same record of an in-process node-graph run, read back from its bag at ``bag``, with a
+    hash of every metric its analysis computes."""
     from auv_analysis.analysis import analyze
     from auv_bag.reader import read_bag
     from auv_config.scenario import load_scenario
@@ -66,32 +89,44 @@ def record_graph(scenario: str, sea: str, bag: Path) -> dict[str, object]:
     sc = load_scenario(scenario, sea=sea, seed=1)
     result = run_in_process(sc, RunOptions(scenario, sea, 1, 'lockstep', bag, True, quiet=True))
     truth = read_bag(bag)
+    analysis = analyze(truth)
     return {
         'ok': result.ok,
         'steps': len(truth.truth.t),
         'truth_sha256': digest(truth.truth.values),
         'final_state': [float(v) for v in truth.truth.values[-1]],
-        'metrics': plain(analyze(truth).run),
+        'metrics': plain(analysis.run),
+        'analysis_sha256': _analysis_digest(analysis.metrics),
     }
 
 
+def _analysis_digest(metrics: dict[str, Any]) -> str:
+    """sha256 of an analysis's metrics as JSON, but for its ``bag`` section: the bag's path (a temporary
+    directory) and its message counts (whether the plant's last status on its way down reaches
+    the recorder is a race of the in-process shutdown)."""
+    kept = {k: v for k, v in metrics.items() if k != 'bag'}
+    return hashlib.sha256(json.dumps(plain(kept), sort_keys=True).encode()).hexdigest()
+
+
 def main(argv: list[str]) -> int:
-    """Rewrite the headless fixture, or with ``--graph [SEA ...]`` the graph fixture's runs in those seas."""
+    """Rewrite the headless fixtures, or with ``--graph [SEA ...]`` the graph fixtures' runs (those
+    in the seas named, all of them if none is)."""
     if argv[:1] == ['--graph']:
         import tempfile
 
-        path = FIXTURE.with_name('gao2012_seed1_graph.json')
-        out = json.loads(path.read_text())
-        with tempfile.TemporaryDirectory() as tmp:
-            for s in SCENARIOS:
-                for sea in argv[1:] or SEAS:
-                    out[f'{s}/{sea}'] = record_graph(s, sea, Path(tmp) / f'{s}-{sea}')
+        for path, runs in GRAPH.items():
+            out = json.loads(path.read_text()) if argv[1:] and path.exists() else {}
+            with tempfile.TemporaryDirectory() as tmp:
+                for s, sea in runs:
+                    if not argv[1:] or sea in argv[1:]:
+                        out[f'{s}/{sea}'] = record_graph(s, sea, Path(tmp) / f'{s}-{sea}')
+            path.write_text(json.dumps(out, indent=1, sort_keys=True) + '\n')
+            print(f'wrote {path} ({len(out)} runs)')
+        return 0
+    for path, scenarios in HEADLESS.items():
+        out = {f'{s}/{sea}': record(s, sea) for s in scenarios for sea in SEAS}
         path.write_text(json.dumps(out, indent=1, sort_keys=True) + '\n')
         print(f'wrote {path} ({len(out)} runs)')
-        return 0
-    out = {f'{s}/{sea}': record(s, sea) for s in SCENARIOS for sea in SEAS}
-    FIXTURE.write_text(json.dumps(out, indent=1, sort_keys=True) + '\n')
-    print(f'wrote {FIXTURE} ({len(out)} runs)')
     return 0
 
 

@@ -1,6 +1,13 @@
 """The controller registry: ``controllers.<plane>.type`` of a closed-loop scenario."""
 
-from auv_config.controllers import depth_pd, gao2012_depth_smc, gao2012_heading_smc, guo2003, nguyen2020, underactuated
+from auv_config.controllers import (
+    depth_pd,
+    gao2012_depth_smc,
+    gao2012_heading_smc,
+    guo2003,
+    nguyen2020,
+    underactuated_smc,
+)
 from auv_config.registry import ControllerEntry, Registry
 
 CONTROLLERS: Registry[ControllerEntry] = Registry('controller')
@@ -11,4 +18,4 @@ CONTROLLERS.register(guo2003.SMFLC_ENTRY)
 CONTROLLERS.register(guo2003.CRISP_ENTRY)
 CONTROLLERS.register(nguyen2020.PITCH_ENTRY)
 CONTROLLERS.register(nguyen2020.SPEED_ENTRY)
-CONTROLLERS.register(underactuated.ENTRY)
+CONTROLLERS.register(underactuated_smc.ENTRY)

@@ -1,6 +1,6 @@
 """``heading: {type: gao2012_heading_smc, lam, eta1, phi1, lam2, eta2, phi2, design_speed, singular_cos,
 rate_share, rate_tau}``: the CTE/LOS sliding-mode rudder laws of Gao et al. 2012 §3.1
-(``auv_control.heading_smc``), on the yaw model of any vehicle whose model class offers yaw
+(``auv_control.cte_los_smc``), on the yaw model of any vehicle whose model class offers yaw
 derivatives; ``rate_share`` > 0 widens the boundary layers so that the surface's fluctuation
 moves the rudder at most at that share of its rate limit (the vehicle's ``rate_max_deg``).
 
@@ -13,7 +13,7 @@ from __future__ import annotations
 from auv_config.errors import ConfigError
 from auv_config.fields import Fields, shown
 from auv_config.registry import BuildContext, OneJoint, design_model, one_joint_controller
-from auv_control.heading_smc import HeadingSmc, HeadingSmcParams
+from auv_control.cte_los_smc import HeadingSmc, HeadingSmcParams
 from auv_control.yaw_model import YawModel
 from auv_dynamics.design import YawDerivatives
 

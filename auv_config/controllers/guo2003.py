@@ -1,4 +1,4 @@
-"""The heading laws of Guo et al. 2003 (``auv_control.guo_heading``), two registry entries:
+"""The heading laws of Guo et al. 2003 (``auv_control.moment_heading``), two registry entries:
 
 ``heading: {type: guo2003_smflc, lam, g_psi_deg, g_u, sets, input: {partition, factor},
 output: {partition, factor}, uncertainty, eta, allow_unstable, design_speed}``: the
@@ -9,7 +9,7 @@ the gain against the stability and robustness bound (21) for the uncertainty bou
 (``uncertainty``, N·m) and reaching rate η (``eta``, 1/s², default the largest G_u affords by
 (24)); a design that fails either is refused, naming the bound, unless ``allow_unstable: true``.
 
-``heading: {type: sliding_mode_boundary_layer, lam, gain, layer_deg, design_speed}``: the crisp
+``heading: {type: guo2003_boundary_layer, lam, gain, layer_deg, design_speed}``: the crisp
 law (20), u = -K sat(SE/Φ), that the fuzzy one approximates.
 
 Both command a yaw moment. On a vehicle that offers a ``thrust_yaw`` design model (two
@@ -32,13 +32,13 @@ from typing import Any
 from auv_config.errors import ConfigError
 from auv_config.fields import Fields, shown
 from auv_config.registry import BuildContext, ControllerEntry, design_model
-from auv_control.guo_heading import BoundaryLayerHeading, BoundaryLayerParams, SmflcHeading, SmflcParams
+from auv_control.moment_heading import BoundaryLayerHeading, BoundaryLayerParams, SmflcHeading, SmflcParams
 from auv_control.smflc import DesignModel, FuzzyMap, Partition, check_design, make_partition
 from auv_control.yaw_allocation import DifferentialThrust, RudderAllocation
 from auv_dynamics.design import ThrustYawModel, YawDerivatives
 from auv_dynamics.models import model_class
 
-SMFLC, CRISP = 'guo2003_smflc', 'sliding_mode_boundary_layer'
+SMFLC, CRISP = 'guo2003_smflc', 'guo2003_boundary_layer'
 #: the largest yaw-moment scale or gain (N·m), uncertainty bound (N·m) and reaching rate η (1/s²)
 MOMENT_MAX, ETA_MAX = 1.0e6, 1.0e4
 SETS_MAX = 10

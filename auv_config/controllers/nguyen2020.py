@@ -1,4 +1,4 @@
-"""The adaptive laws of Nguyen et al. 2020 (``auv_control.nguyen_pitch``, ``auv_control.nguyen_speed``),
+"""The adaptive laws of Nguyen et al. 2020 (``auv_control.backstepping_pitch``, ``auv_control.adaptive_speed``),
 two registry entries for a vehicle that offers a ``glider`` design model (``GliderDesign``):
 
 ``depth: {type: nguyen2020_pitch, k1, k2, k_delta, delta, disturbance_bound, adaptation,
@@ -32,8 +32,8 @@ from auv_config.errors import ConfigError
 from auv_config.fields import Fields
 from auv_config.registry import BuildContext, ControllerEntry, design_model
 from auv_control.adaptive import CommandFilterParams
-from auv_control.nguyen_pitch import PITCH_PARAMETERS, NguyenPitch, NguyenPitchParams
-from auv_control.nguyen_speed import SPEED_PARAMETERS, NguyenSpeed, NguyenSpeedParams
+from auv_control.adaptive_speed import SPEED_PARAMETERS, NguyenSpeed, NguyenSpeedParams
+from auv_control.backstepping_pitch import PITCH_PARAMETERS, NguyenPitch, NguyenPitchParams
 from auv_dynamics.design import GliderDesign
 
 PITCH, SPEED = 'nguyen2020_pitch', 'nguyen2020_speed'

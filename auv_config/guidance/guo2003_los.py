@@ -1,5 +1,5 @@
 """``guidance: {type: guo2003_los, depth_profile: [[s, D], ...]}``: Guo et al. 2003 §3 line-of-sight
-guidance at the active waypoint (``auv_guidance.guo_los``); pair it with the circle switching rule
+guidance at the active waypoint (``auv_guidance.waypoint_los``); pair it with the circle switching rule
 ``route.switching: {rule: circle, threshold: x_o}`` (Guo eq. (25))."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ from __future__ import annotations
 from auv_config.fields import Fields
 from auv_config.guidance.gao2012_los_cte import depth_profile
 from auv_config.registry import BuildContext, GuidanceEntry
-from auv_guidance.guo_los import GuoLosGuidance, GuoLosParams
+from auv_guidance.waypoint_los import GuoLosGuidance, GuoLosParams
 
 
 def parse(f: Fields, ctx: BuildContext) -> GuoLosParams:

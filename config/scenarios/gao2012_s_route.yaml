@@ -33,7 +33,7 @@ command_source:
     lookahead: 15.0
   controllers:
     # rate_share: the layers widen so that the surfaces' fluctuation (sensor noise, wave motion)
-    # moves the rudder at most at 30 % of its 20°/s (auv_control/heading_smc.py)
+    # moves the rudder at most at 30 % of its 20°/s (auv_control/cte_los_smc.py)
     heading: {type: gao2012_heading_smc, lam: 0.1, eta1: 0.05, phi1: 0.05, lam2: 0.4, eta2: 0.1, phi2: 0.05,
               rate_share: 0.3}
     depth: {type: depth_pd}               # holds the initial depth (no depth_profile)

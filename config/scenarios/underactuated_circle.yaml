@@ -21,7 +21,7 @@ command_source:
   duration: 150.0
   navigation: {type: dead_reckoning, initial_sigma: 0.1, drift_fraction: 0.002, stale_timeout: 2.0}
   guidance:
-    type: trajectory
+    type: underactuated_trajectory
     reference: {north: {sines: [[10.0, 0.1, 0.0]]}, east: {sines: [[-10.0, 0.1, 90.0]]}}
   controllers:
     # k = 0.1, k1..3 = 0.5 (the paper); the controller's masses 10 % over the vehicle's and its

@@ -23,7 +23,7 @@ command_source:
   duration: 100.0
   navigation: {type: dead_reckoning, initial_sigma: 0.1, drift_fraction: 0.002, stale_timeout: 2.0}
   guidance:
-    type: trajectory
+    type: underactuated_trajectory
     reference: {north: {rate: 0.5}, east: {sines: [[5.0, 0.1, 0.0]]}}
   controllers:
     heading: {type: underactuated_smc, k: 0.2, k1: 0.5, k2: 0.5, k3: 0.5, surge_lambda: 0.5, surge_gain: 50.0, yaw_gain: 30.0,

@@ -18,7 +18,7 @@ command_source:
   duration: 100.0
   navigation: {type: dead_reckoning, initial_sigma: 0.1, drift_fraction: 0.002, stale_timeout: 2.0}
   guidance:
-    type: trajectory
+    type: underactuated_trajectory
     reference: {north: {rate: 0.5}, east: {sines: [[5.0, 0.1, 0.0]]}}
   controllers:
     # k = 0.2, k1..3 = 0.5 (the paper); masses 5 % over, damping 5 % under (its "5 % model error")

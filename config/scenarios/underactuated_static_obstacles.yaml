@@ -26,7 +26,7 @@ command_source:
   duration: 40.0
   navigation: {type: dead_reckoning, initial_sigma: 0.1, drift_fraction: 0.002, stale_timeout: 2.0}
   guidance:
-    type: trajectory
+    type: underactuated_trajectory
     reference: {north: {offset: -1.0, rate: 0.5}, east: {offset: 0.5}}
   controllers:
     # a = 40, b = 2, k4 = 1 (the paper); d_min = 3 m (ours: with the paper's 2 m this law's tracking

@@ -1,1 +1,0 @@
-"""ROS shell of the bag writer: the recorder node."""

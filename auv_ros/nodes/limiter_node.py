@@ -1,0 +1,105 @@
+"""`limiter` node: /control/command → command stage (merge, failsafe, saturation-rate limiter)
+→ /actuators/command.
+
+Open loop: every command names all joints and is answered at once. Closed loop: each
+per-plane controller names only its joints; the parts of one stamp are merged (joints no
+controller drives take the scenario's ``fixed`` values) and answered once all are in, so
+lockstep never stalls and the result does not depend on arrival order. A non-finite part is
+rejected, counted and replaced by the held output. Once /mission/status says aborted, the
+failsafe command (``safe``) replaces every command; it is sent at once, stamped with the
+latest /clock, and again on every /clock tick (the rate limits still apply: the actuators ramp
+to it). Saturation time per joint goes to /control/limiter_status.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.context import Context
+from rosgraph_msgs.msg import Clock
+
+from auv_config.gnc import build_command
+from auv_msgs_py import parse as mp
+from auv_msgs_py import topics as tp
+from auv_ros import messages as mm
+from auv_ros import raw_inputs
+from auv_ros.runtime import ScenarioNode, main_for
+from auv_ros.stamp_sync import StampSync
+
+STATUS_EVERY = 20
+
+
+class LimiterNode(ScenarioNode):
+    """The command stage on its topics."""
+
+    kind = 'limiter'
+
+    def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
+        super().__init__(context, overrides)
+        self.stage = build_command(self.scenario.gnc, self.scenario.context)
+        self.limiter = self.stage.limiter
+        self._driven = self.stage.driven
+        self._sync = StampSync(lambda _t: self._driven)
+        self._out = self.publisher(tp.ACTUATOR_COMMAND)
+        self._status = self.publisher(tp.LIMITER_STATUS)
+        self.subscription(tp.CONTROL_COMMAND, self._on_command, raw=True)
+        self.subscription(tp.MISSION_STATUS, self._on_mission)
+        self.subscription(tp.CLOCK, self._on_clock)
+        self._now_ns = 0
+        self._n = 0
+
+    @property
+    def failsafe(self) -> bool:
+        return self.stage.failsafe
+
+    def _on_command(self, raw: bytes) -> None:
+        t_ns, names, arrays = raw_inputs.joint_state(raw)
+        command = mp.command_from_fields(names, arrays, self.joint_names, self.joint_fields, self.limiter.output)
+        if not self._driven:
+            self._answer(t_ns, command)
+            return
+        got = None
+        for name in names:
+            if name in self._driven:
+                i = self.joint_names.index(name)
+                got = self._sync.add(t_ns, name, command[i] if command is not None else math.nan)
+        if got is not None:
+            self._answer(t_ns, self.stage.merge(got))
+
+    def _answer(self, t_ns: int, command: list[float] | tuple[float, ...] | None) -> None:
+        out = self.stage(t_ns / 1e9, command)
+        self._out.publish(mm.joint_state_cdr(t_ns, self.joint_names, self.joint_fields, out))
+        self._n += 1
+        if self._n % STATUS_EVERY == 0:
+            self._publish_status()
+
+    def _on_mission(self, msg: DiagnosticStatus) -> None:
+        if msg.message == tp.ABORTED and not self.stage.failsafe:
+            self.get_logger().error(f'mission aborted ({mp.status_values(msg).get("reason", "")}): failsafe command')
+            if self.stage.engage_failsafe():
+                self._answer(self._now_ns, None)
+
+    def _on_clock(self, msg: Clock) -> None:
+        self._now_ns = mp.to_ns(msg.clock)
+        if self.stage.failsafe and self.stage.safe is not None:
+            self._answer(self._now_ns, None)
+
+    def _publish_status(self) -> None:
+        values: dict[str, object] = {'rejected': self.limiter.rejected, 'failsafe': self.stage.failsafe}
+        for name, st in zip(self.joint_names, self.limiter.stats, strict=True):
+            values[f'{name}.amplitude_fraction'] = f'{st.amplitude_fraction:.4f}'
+            values[f'{name}.rate_fraction'] = f'{st.rate_fraction:.4f}'
+        self._status.publish(mm.status('limiter', 'running', '', values))
+
+    def close(self) -> None:
+        self._publish_status()
+
+
+NODE = LimiterNode
+main = main_for(LimiterNode)
+
+if __name__ == '__main__':
+    raise SystemExit(main())

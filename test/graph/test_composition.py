@@ -1,0 +1,85 @@
+"""Composition (``--compose``): nodes co-hosted in one process on one executor fly the same
+trajectory, step for step, as one process per node and as the cores headless; the groups a run
+is split into, and the errors of a bad grouping."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from launch_helpers import bag_truth, headless_truth
+from regression_runs import plain
+
+from auv_analysis.analysis import analyze
+from auv_bag.reader import read_bag
+from auv_config.scenario import load_scenario
+from auv_sim.errors import LaunchError
+from auv_sim.launcher import DEFAULT_COMPOSE, RunOptions, group_command, process_groups, run_multi_process
+
+S_ROUTE = ('plant', 'navigator', 'waypoint_switcher', 'guidance', 'heading_controller', 'depth_controller', 'limiter',
+           'recorder')
+#: the S-route's first leg only, shortened to 41 m: the mission completes after ~20 s of sim time
+SHORT_ROUTE = ('command_source.route.waypoints=[[0, 0], [40, 9]]',)
+
+
+def test_named_and_listed_groups_split_the_graph_into_processes() -> None:
+    assert process_groups(S_ROUTE, DEFAULT_COMPOSE) == [S_ROUTE]
+    assert process_groups(S_ROUTE, ('none',)) == [(k,) for k in S_ROUTE]
+    assert process_groups(S_ROUTE, ('loop',)) == [S_ROUTE[:-1], ('recorder',)]
+    assert process_groups(S_ROUTE, ('gnc',)) == [S_ROUTE[1:-1], ('plant',), ('recorder',)]
+    assert process_groups(S_ROUTE, ('plant, navigator,guidance', 'recorder,limiter')) == [
+        ('plant', 'navigator', 'guidance'), ('recorder', 'limiter'), ('waypoint_switcher',), ('heading_controller',),
+        ('depth_controller',)]
+    assert process_groups(('plant', 'open_loop', 'limiter', 'recorder'), ('loop',)) == [
+        ('plant', 'open_loop', 'limiter'), ('recorder',)]
+
+
+@pytest.mark.parametrize(('compose', 'error'), [
+    (('plant,sonar',), 'sonar is not a node of this scenario'),
+    (('plant,open_loop',), 'open_loop is not a node of this scenario'),
+    (('gnc', 'plant,limiter'), 'a node may be in one group only (limiter)'),
+    (('plant,plant',), 'a node may be in one group only'),
+])
+def test_a_bad_grouping_is_refused_before_anything_starts(compose: tuple[str, ...], error: str) -> None:
+    with pytest.raises(LaunchError, match=error.replace('(', r'\(').replace(')', r'\)')):
+        process_groups(S_ROUTE, compose)
+
+
+def test_a_group_runs_its_nodes_on_one_executor_with_the_parameters_of_all(tmp_path: Path) -> None:
+    scenario = load_scenario('gao2012_s_route')
+    opts = RunOptions('gao2012_s_route', None, None, 'lockstep', tmp_path / 'bag')
+    command = group_command(('plant', 'recorder'), opts, scenario)
+    assert "run_kinds(['plant', 'recorder'])" in command[2]
+    assert f'bag:="{tmp_path / "bag"}"' in command     # the recorder's own parameter
+    assert group_command(('plant',), opts, scenario)[2].endswith('from auv_ros.nodes.plant_node import main; '
+                                                                 'sys.exit(main())')
+
+
+@pytest.mark.graph
+def test_composed_graphs_fly_the_same_route_as_one_process_per_node(tmp_path: Path) -> None:
+    """One process per node, the default grouping (all in one) and two explicit groups (the
+    recorder with some of the nodes: it closes last in its process, and the others' messages
+    reach it from another) give the same trajectory bit for bit (the headless one to 1e-9) and
+    the same end-of-run metrics."""
+    scenario = load_scenario('gao2012_s_route', sets=SHORT_ROUTE)
+    layouts = {'none': ('none',), 'default': DEFAULT_COMPOSE,
+               'groups': ('plant,navigator,guidance', 'waypoint_switcher,heading_controller,limiter,recorder')}
+    headless = headless_truth(scenario)
+    truths, metrics = {}, {}
+    for name, compose in layouts.items():
+        bag = tmp_path / name
+        result = run_multi_process(scenario, RunOptions('gao2012_s_route', None, None, 'lockstep', bag, quiet=True,
+                                                        sets=SHORT_ROUTE, compose=compose))
+        assert result.ok, (name, result.reason)
+        assert result.plant['timeouts'] == '0', name
+        assert sorted(p.stem for p in (bag / 'logs').glob('*.log')) == sorted(
+            '+'.join(g) for g in process_groups(scenario.nodes, compose))
+        truths[name] = bag_truth(bag)
+        assert len(truths[name]) == len(headless) == int(result.plant['steps']) + 1, name
+        metrics[name] = plain(analyze(read_bag(bag)).run)
+    np.testing.assert_allclose(truths['none'], headless, rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(truths['default'], truths['none'])
+    np.testing.assert_array_equal(truths['groups'], truths['none'])
+    assert metrics['none']['route']['reached'] == [1]
+    assert metrics['default'] == metrics['none'] == metrics['groups']
