@@ -25,15 +25,16 @@ import numpy as np
 
 from auv_analysis.depth_metrics import DepthMetrics
 from auv_analysis.heading_uncertainty import HeadingUncertainty, heading_uncertainty, thrust_pair
-from auv_analysis.trace import ClosedLoopTrace, RunMetrics, trace_metrics
+from auv_analysis.trace import ClosedLoopTrace, RunMetrics, closed_loop_trace, trace_metrics
 from auv_analysis.tracking_metrics import TrackingMetrics, tracking_metrics
-from auv_bag.reader import GUIDANCE_COLUMNS, BagRecord
+from auv_bag.reader import BagRecord
+from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Route
-from auv_msgs_py.types import MODE_NAMES, Mode
+from auv_msgs_py.state import HORIZONTAL, View
+from auv_msgs_py.types import MODE_NAMES, AdaptiveState, Mode
 
-_COL = {name: i for i, name in enumerate(GUIDANCE_COLUMNS)}
 _STEP_M = 0.05  # a reference jump above this between two samples is a step, not a ramp
 #: the recorder's JSON metadata the analysis reads: plane → controller design, joint → [low,
 #: high] limits, the waypoint switching rule
@@ -72,23 +73,21 @@ def _finite(value: Any) -> Any:
     return value
 
 
-def closed_loop_trace(record: BagRecord) -> ClosedLoopTrace | None:
+def record_trace(record: BagRecord) -> ClosedLoopTrace | None:
     """The guided steps that have truth, estimate and guidance state (None if any is missing)."""
     if record.truth is None or record.nav is None or record.guidance is None:
         return None
-    g, tr, nv = record.guidance, record.truth, record.nav
-    stamps = np.intersect1d(np.intersect1d(g.t, tr.t), nv.t)
-    gi, ti, ni = (np.searchsorted(s.t, stamps) for s in (g, tr, nv))
-    gv, tv, nvv = g.values[gi], tr.values[ti], nv.values[ni]
-    return ClosedLoopTrace(
-        t=stamps, truth_ne=tv[:, 6:8], depth=tv[:, 8], pitch=tv[:, 10], nav_ne=nvv[:, 6:8],
-        waypoint=gv[:, _COL['waypoint']].astype(np.int32), mode=gv[:, _COL['mode']].astype(np.int8),
-        along=gv[:, _COL['along_track']], depth_reference=gv[:, _COL['depth_reference']],
-        heading=tv[:, 11], desired_heading=gv[:, _COL['desired_heading_ned']], speed=tv[:, 0],
-        desired_pitch=gv[:, _COL['desired_pitch']], desired_speed=gv[:, _COL['desired_speed']],
-        complete=record.status.get(tp.MISSION_STATUS.name, {}).get('message') == tp.COMPLETE,
-        nav_covariance=nvv[:, 12:15] if nvv.shape[1] > 12 and np.any(nvv[:, 12:15]) else None,
-    )
+    complete = record.status.get(tp.MISSION_STATUS.name, {}).get('message') == tp.COMPLETE
+    return closed_loop_trace(record.truth, record.nav, record.guidance, complete)
+
+
+def heading_modes(record: BagRecord) -> tuple[np.ndarray, tuple[str, ...]] | None:
+    """The stamps and modes of a heading law with modes (e.g. obstacle avoidance), None if it has none."""
+    heading = record.diagnostics.get('heading')
+    if heading is None or 'mode' not in heading:
+        return None
+    named = heading['mode'] != ''
+    return (heading.t[named], tuple(heading['mode'][named])) if named.any() else None
 
 
 def profile_from_reference(along: np.ndarray, depth: np.ndarray) -> DepthProfile:
@@ -147,7 +146,7 @@ def analyze(record: BagRecord) -> Analysis:
                 **record.metadata}
     out.notes.extend(record.warnings)
     _mission(record, m, out.notes)
-    trace = closed_loop_trace(record)
+    trace = record_trace(record)
     if trace is None or len(trace.t) < 2:
         out.notes.append('no closed-loop metrics: needs /truth/odom, /nav/odom and /guidance/state')
     elif record.route is None or len(record.route) < 2:
@@ -164,12 +163,13 @@ def analyze(record: BagRecord) -> Analysis:
         else:
             out.notes.append('no depth metrics: /guidance/state carries no along_track / depth_reference')
     if record.guidance is not None:
-        he = record.guidance.values[:, _COL['heading_error']]
+        he = record.guidance['heading_error']
         m['heading_error_rms_deg'] = math.degrees(float(np.sqrt(np.mean(he**2))))
     _navigation(record, m, out.notes)
-    if record.adaptive:
-        m['adaptive'] = {plane: {'final_errors': a.errors[-1].tolist(), 'final_estimates': a.estimates[-1].tolist()}
-                         for plane, a in record.adaptive.items()}
+    adaptive = record.plane_diagnostics(AdaptiveState)
+    if adaptive:
+        m['adaptive'] = {plane: {'final_errors': a['errors'][-1].tolist(),
+                                 'final_estimates': a['estimates'][-1].tolist()} for plane, a in adaptive.items()}
     out.recorded = {key: _metadata_json(record, key, out.notes) for key in RECORDED}
     _actuators(record, out.recorded['limits'], m, out.notes)
     heading_design = out.recorded['designs'].get('heading')
@@ -179,10 +179,11 @@ def analyze(record: BagRecord) -> Analysis:
             m['heading_uncertainty'] = out.uncertainty.summary()
     if trace is not None and len(trace.t) >= 2 and np.any(trace.mode == MODE_NAMES.index(Mode.TRACK)):
         g = record.guidance
-        reference = g.values[np.searchsorted(g.t, trace.t)][:, [_COL['reference_north'], _COL['reference_east']]]
+        assert g is not None
+        reference = g['reference'][np.searchsorted(g.t, trace.t)]
         out.tracking = tracking_metrics(trace.t, trace.truth_ne, reference,
                                         {i: (s.t, s.values) for i, s in record.obstacles.items()},
-                                        record.heading_modes)
+                                        heading_modes(record))
         m['tracking'] = dataclasses.asdict(out.tracking)
     return out
 
@@ -214,7 +215,7 @@ def _uncertainty(record: BagRecord, trace: ClosedLoopTrace, design: dict[str, An
     ti, ai, ni = (np.searchsorted(s, stamps) for s in (trace.t, a.t, nav.t))
     port, starboard = (a.values(j)[ai] for j in pair.joints)
     moment = pair.forces(port, starboard)[1]
-    return heading_uncertainty(stamps, nav.values[ni, 11], nav.values[ni, 5], trace.desired_heading[ti],
+    return heading_uncertainty(stamps, nav.values[ni, View.YAW], nav.values[ni, View.R], trace.desired_heading[ti],
                                trace.waypoint[ti], moment, design)
 
 
@@ -246,8 +247,8 @@ def _navigation(record: BagRecord, m: dict[str, Any], notes: list[str]) -> None:
         notes.append('no navigation error: /truth/odom and /nav/odom share no stamps')
         return
     truth, nav = record.truth.values[ti], record.nav.values[ni]
-    err = np.hypot(nav[:, 6] - truth[:, 6], nav[:, 7] - truth[:, 7])
-    steps = np.diff(truth[:, 6:8], axis=0)
+    err = np.hypot(nav[:, View.NORTH] - truth[:, View.NORTH], nav[:, View.EAST] - truth[:, View.EAST])
+    steps = np.diff(truth[:, HORIZONTAL], axis=0)
     distance = float(np.hypot(steps[:, 0], steps[:, 1]).sum())
     m['navigation'] = {
         'horizontal_error_final_m': float(err[-1]),
@@ -255,7 +256,7 @@ def _navigation(record: BagRecord, m: dict[str, Any], notes: list[str]) -> None:
         'horizontal_error_rms_m': float(np.sqrt(np.mean(err**2))),
         'distance_m': distance,
         'drift_percent': 100.0 * float(err[-1]) / distance if distance > 0 else 0.0,
-        'depth_error_rms_m': float(np.sqrt(np.mean((nav[:, 8] - truth[:, 8]) ** 2))),
+        'depth_error_rms_m': float(np.sqrt(np.mean((nav[:, View.DOWN] - truth[:, View.DOWN]) ** 2))),
     }
 
 
@@ -278,13 +279,13 @@ def _actuators(record: BagRecord, limits: dict[str, Any], m: dict[str, Any], not
                 margin = AT_LIMIT * (high - low)
                 joints[name]['at_limit_fraction'] = float(np.mean((v <= low + margin) | (v >= high - margin)))
     limiter = record.status.get(tp.LIMITER_STATUS.name)
-    if limiter is None:
+    status = mp.limiter_from_values(limiter) if limiter is not None else None
+    if status is None:
         _note(record, notes, 'no saturation fractions: /control/limiter_status is missing', tp.LIMITER_STATUS)
     else:
-        for key, value in limiter.items():
-            joint, _, what = key.partition('.')
-            if what in ('amplitude_fraction', 'rate_fraction'):
-                joints.setdefault(joint, {})[what] = float(value)
+        for js in status.joints:
+            joints.setdefault(js.name, {}).update(amplitude_fraction=js.amplitude_fraction,
+                                                  rate_fraction=js.rate_fraction)
     if joints:
         m['actuators'] = joints
     if record.planes:

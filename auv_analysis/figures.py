@@ -22,7 +22,7 @@ from auv_analysis.figure_kit import Plot, Run, finish
 from auv_analysis.route_metrics import cross_track_series
 from auv_guidance.waypoint_switcher import SwitchRule
 from auv_msgs_py.joints import Quantity
-from auv_msgs_py.types import MODE_NAMES
+from auv_msgs_py.types import MODE_NAMES, SlidingState
 
 
 def _trajectory(fig: Figure, runs: Sequence[Run]) -> str | None:
@@ -139,10 +139,10 @@ def _sliding(fig: Figure, runs: Sequence[Run]) -> str | None:
     ax = fig.subplots()
     drawn = False
     for label, rec, _ in runs:
-        s = rec.depth_control
+        s = rec.plane_diagnostics(SlidingState).get('depth')
         if s is None:
             continue
-        sigma, phi, feasible = s.values[:, 0], s.values[:, 1].copy(), s.values[:, 3] == 1.0
+        sigma, phi, feasible = s['sigma'], s['phi'].copy(), s['feasible']
         phi[~feasible] = np.nan   # no layer could keep the command within the limits: φ is meaningless
         line, = ax.plot(s.t, sigma, lw=1.0, label=f'{label} σ')
         ax.plot(s.t, phi, lw=0.8, ls='--', color=line.get_color(), label=f'{label} ±φ')

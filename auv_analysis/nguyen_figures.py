@@ -13,7 +13,7 @@ from matplotlib.figure import Figure
 
 from auv_analysis.figure_kit import Plot, Run, finish
 from auv_analysis.glider_metrics import PHASES
-from auv_msgs_py.types import MODE_NAMES
+from auv_msgs_py.types import MODE_NAMES, AdaptiveState
 
 #: the mode codes of the glider phases
 _GLIDER_CODES = [MODE_NAMES.index(p) for p in PHASES]
@@ -79,7 +79,7 @@ def _speed(fig: Figure, runs: Sequence[Run]) -> str | None:
 
 
 def _errors(fig: Figure, runs: Sequence[Run]) -> str | None:
-    planes = [(label, rec.adaptive) for label, rec, _ in runs if rec.adaptive]
+    planes = [(label, adaptive) for label, rec, _ in runs if (adaptive := rec.plane_diagnostics(AdaptiveState))]
     if not planes:
         return 'needs an adaptive law\'s /control/<plane>/state'
     axes = fig.subplots(3, 1, sharex=True)
@@ -88,9 +88,9 @@ def _errors(fig: Figure, runs: Sequence[Run]) -> str | None:
     for ax, (plane, col, ylabel, angle) in zip(axes, names, strict=True):
         for label, adaptive in planes:
             series = adaptive.get(plane)
-            if series is None or series.errors.shape[1] <= col:
+            if series is None or series['errors'].shape[1] <= col:
                 continue
-            e = series.errors[:, col]
+            e = series['errors'][:, col]
             ax.plot(series.t, np.degrees(e) if angle else e, lw=1.0, label=label)
         ax.set(ylabel=ylabel)
         ax.grid(alpha=0.3)
@@ -102,17 +102,17 @@ def _errors(fig: Figure, runs: Sequence[Run]) -> str | None:
 
 def _estimates(plane: str, what: str) -> Plot:
     def plot(fig: Figure, runs: Sequence[Run]) -> str | None:
-        found = [(label, rec.adaptive[plane], an.recorded.get('designs', {}).get(plane, {}).get('nominal'))
-                 for label, rec, an in runs if plane in rec.adaptive]
+        found = [(label, adaptive[plane], an.recorded.get('designs', {}).get(plane, {}).get('nominal'))
+                 for label, rec, an in runs if plane in (adaptive := rec.plane_diagnostics(AdaptiveState))]
         if not found:
             return f'needs an adaptive law on the {plane} plane (/control/{plane}/state)'
-        count = found[0][1].estimates.shape[1]
+        count = found[0][1]['estimates'].shape[1]
         cols = 3
         axes = np.atleast_1d(fig.subplots(-(-count // cols), cols, sharex=True)).ravel()
         for j in range(count):
             for label, series, nominal in found:
-                if series.estimates.shape[1] > j:
-                    line, = axes[j].plot(series.t, series.estimates[:, j], lw=1.0, label=label)
+                if series['estimates'].shape[1] > j:
+                    line, = axes[j].plot(series.t, series['estimates'][:, j], lw=1.0, label=label)
                     if nominal is not None and len(nominal) > j:   # the design model's value
                         axes[j].axhline(nominal[j], ls='--', lw=0.7, color=line.get_color())
             axes[j].set_title(f'{what}[{j + 1}]', fontsize=9)

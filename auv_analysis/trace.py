@@ -13,8 +13,11 @@ from auv_analysis.glider_metrics import GliderMetrics, glider_metrics
 from auv_analysis.heading_metrics import HeadingMetrics, heading_metrics
 from auv_analysis.navigation_metrics import NavigationMetrics, navigation_metrics
 from auv_analysis.route_metrics import RouteMetrics, route_metrics
+from auv_bag.series import RecordSeries, Series
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Route
+from auv_msgs_py.state import HORIZONTAL, SIZE, View
+from auv_msgs_py.types import GuidanceOutput
 
 
 @dataclass(frozen=True)
@@ -57,6 +60,25 @@ class RunMetrics:
         return [*self.route.lines(), *(self.depth.lines() if self.depth is not None else ()), *self.heading.lines(),
                 *(self.glider.lines() if self.glider is not None else ()),
                 *(self.navigation.lines() if self.navigation is not None else ())]
+
+
+def closed_loop_trace(truth: Series, nav: Series, guidance: RecordSeries[GuidanceOutput],
+                      complete: bool) -> ClosedLoopTrace:
+    """The trace of the steps that have truth, estimate and guidance: ``truth`` the 6-DOF view per
+    step, ``nav`` the estimate's view then its horizontal covariance (P_NN, P_NE, P_EE; all zero:
+    the navigator gives none), as /nav/odom carries them."""
+    stamps = np.intersect1d(np.intersect1d(guidance.t, truth.t), nav.t)
+    gi, ti, ni = (np.searchsorted(s.t, stamps) for s in (guidance, truth, nav))
+    tv, nv = truth.values[ti], nav.values[ni]
+    cov = nv[:, SIZE:SIZE + 3]
+    return ClosedLoopTrace(
+        t=stamps, truth_ne=tv[:, HORIZONTAL], depth=tv[:, View.DOWN], pitch=tv[:, View.PITCH], nav_ne=nv[:, HORIZONTAL],
+        waypoint=guidance['waypoint'][gi].astype(np.int32), mode=guidance['mode'][gi],
+        along=guidance['along_track'][gi], depth_reference=guidance['depth'][gi],
+        heading=tv[:, View.YAW], desired_heading=guidance['desired_heading'][gi], speed=tv[:, View.U],
+        desired_pitch=guidance['desired_pitch'][gi], desired_speed=guidance['desired_speed'][gi],
+        complete=complete, nav_covariance=cov if cov.shape[1] == 3 and np.any(cov) else None,
+    )
 
 
 def trace_metrics(trace: ClosedLoopTrace, route: Route, profile: DepthProfile | None) -> RunMetrics:

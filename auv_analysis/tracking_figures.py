@@ -11,11 +11,11 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
+from auv_analysis.analysis import heading_modes
 from auv_analysis.figure_kit import Plot, Run, finish
-from auv_bag.reader import GUIDANCE_COLUMNS, BagRecord
+from auv_bag.reader import BagRecord
 from auv_msgs_py.frames import wrap_angle
 
-_COL = {name: i for i, name in enumerate(GUIDANCE_COLUMNS)}
 #: the avoidance modes, bottom to top of the mode figure
 MODES = ('track', 'static', 'left', 'right', 'stop')
 
@@ -27,7 +27,8 @@ def _tracked(runs: Sequence[Run]) -> list[Run]:
 def _reference(rec: BagRecord, t: np.ndarray) -> np.ndarray:
     """The guidance's reference point (N, E) at the trace's stamps."""
     g = rec.guidance
-    return g.values[np.searchsorted(g.t, t)][:, [_COL['reference_north'], _COL['reference_east']]]
+    assert g is not None
+    return g['reference'][np.searchsorted(g.t, t)]
 
 
 def _track(fig: Figure, runs: Sequence[Run]) -> str | None:
@@ -106,7 +107,7 @@ def _recorded_limits(runs: Sequence[Run], joint: str) -> list[float]:
 
 
 def _modes(fig: Figure, runs: Sequence[Run]) -> str | None:
-    found = [(label, rec.heading_modes) for label, rec, _ in runs if rec.heading_modes is not None]
+    found = [(label, modes) for label, rec, _ in runs if (modes := heading_modes(rec)) is not None]
     if not found:
         return "needs an avoiding law's modes on /control/heading/state"
     ax = fig.subplots()

@@ -10,10 +10,10 @@ bag at all, or unreadable from the start, raises ``BagReadError``.
 from __future__ import annotations
 
 import json
-import math
 import struct
-from collections.abc import Collection, Iterator
+from collections.abc import Callable, Collection, Iterator
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -22,15 +22,19 @@ import yaml
 from mcap.exceptions import McapError
 from mcap.records import Channel, Message, Schema
 from mcap.stream_reader import StreamReader
-from rosbags.highlevel import AnyReader
-from rosbags.typesys import Stores, get_typestore
+from rosbags.highlevel import AnyReader, AnyReaderError
+from rosbags.rosbag2 import ReaderError
+from rosbags.serde import SerdeError
+from rosbags.typesys import Stores, TypesysError, get_typestore
 
 from auv_bag.errors import BagReadError
+from auv_bag.series import RecordSeries, Series
 from auv_msgs_py import cdr, frames
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
 from auv_msgs_py.joints import FIELDS, Quantity
-from auv_msgs_py.types import MODE_NAMES, AdaptiveState
+from auv_msgs_py.records import codec
+from auv_msgs_py.types import AdaptiveState, GuidanceOutput, SlidingState
 
 TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
 #: the topics the analysis decodes; everything else is only counted
@@ -39,29 +43,13 @@ DECODED = (tp.TRUTH_ODOM, tp.NAV_ODOM, tp.GUIDANCE_STATE, tp.MISSION_PATH, tp.MI
            tp.HEADING_CONTROL_STATE, tp.WORLD_OBSTACLES)
 #: what the closed-loop metrics (the launcher's end-of-run summary) need
 CLOSED_LOOP = (tp.TRUTH_ODOM, tp.NAV_ODOM, tp.GUIDANCE_STATE, tp.MISSION_PATH, tp.MISSION_STATUS)
-GUIDANCE_COLUMNS = ('waypoint', 'mode', 'cross_track_error', 'heading_error', 'desired_heading_ned', 'along_track',
-                    'depth_reference', 'desired_pitch', 'desired_speed', 'reference_north', 'reference_east')
-#: the planes whose /control/<plane>/state may carry an adaptive law's errors and estimates
-ADAPTIVE_PLANES = ('depth', 'speed')
-
-
-@dataclass(frozen=True)
-class Series:
-    """Rows stamped t (s, from the header stamps), sorted by time."""
-
-    t: np.ndarray
-    values: np.ndarray  # (n, k)
-
-
-@dataclass(frozen=True)
-class AdaptiveSeries:
-    """An adaptive law's errors (n, k) and parameter estimates (n, m) stamped t, and whether it
-    adapted at each step."""
-
-    t: np.ndarray
-    errors: np.ndarray
-    estimates: np.ndarray
-    active: np.ndarray
+#: what decoding one message of a foreign or damaged bag can raise (it is then counted and skipped)
+_DECODE_ERRORS = (SerdeError, TypesysError, AttributeError, IndexError, KeyError, TypeError, ValueError)
+#: what rosbags raises for a path it cannot read as a whole (then the MCAP stream is read to the damage)
+_BAG_ERRORS = (AnyReaderError, ReaderError, SerdeError, TypesysError, McapError, OSError, EOFError, KeyError,
+               ValueError, struct.error)
+#: the diagnostics a controller plane's /control/<plane>/state may carry
+DIAGNOSTICS = (SlidingState, AdaptiveState)
 
 
 @dataclass(frozen=True)
@@ -97,18 +85,20 @@ class BagRecord:
     planes: dict[str, tuple[str, ...]]  # controller plane → the joints it drives (recorder metadata)
     truth: Series | None              # 12-state NED/FRD
     nav: Series | None                # 12-state NED/FRD, then the horizontal covariance P_NN, P_NE, P_EE (m²)
-    guidance: Series | None           # GUIDANCE_COLUMNS (mode as its code in MODE_NAMES)
+    guidance: RecordSeries[GuidanceOutput] | None   # /guidance/state
     route: tuple[tuple[float, float], ...] | None   # (N, E) waypoints of /mission/path
     actuators: JointSeries | None     # /actuators/state
-    depth_control: Series | None      # σ, φ, equivalent, feasible
     status: dict[str, dict[str, str]]  # last /mission/status, /sim/plant_status, /control/limiter_status
-    adaptive: dict[str, AdaptiveSeries]  # plane → an adaptive law's errors and estimates
+    diagnostics: dict[str, RecordSeries[Any]]   # plane → its law's sliding surface or adaptive state
     obstacles: dict[int, Series]      # obstacle id → [N, E, radius, v_N, v_E] of /world/obstacles
-    heading_modes: tuple[np.ndarray, tuple[str, ...]] | None   # stamps and the heading law's modes
 
     @property
     def messages(self) -> int:
         return sum(self.counts.values())
+
+    def plane_diagnostics(self, kind: type) -> dict[str, RecordSeries[Any]]:
+        """The planes whose law published diagnostics of ``kind`` (SlidingState, AdaptiveState)."""
+        return {plane: s for plane, s in self.diagnostics.items() if s.kind is kind}
 
 
 def _raw_messages(path: Path, wanted: set[str], counts: dict[str, int],
@@ -124,7 +114,7 @@ def _raw_messages(path: Path, wanted: set[str], counts: dict[str, int],
                 yielded += 1
                 yield conn.topic, conn.msgtype, raw
         return
-    except Exception as exc:  # rosbags raises several types for a damaged, foreign or non-bag path
+    except _BAG_ERRORS as exc:
         if yielded:
             warnings.append(f'reading stopped after {yielded} decoded messages: {exc}')
             return
@@ -249,6 +239,82 @@ def _joints(rows: dict[float, tuple[float, ...]], names: tuple[str, ...] | None,
     return JointSeries(names, series.t, fields, quantities)
 
 
+class _Decoded:
+    """What the decoders of one bag have read so far; ``handlers`` maps each decoded topic to its
+    decoder, which takes the raw CDR and its message type."""
+
+    def __init__(self, counts: dict[str, int]) -> None:
+        self.counts = counts
+        self.odom: dict[str, dict[float, list[float]]] = {tp.TRUTH_ODOM.name: {}, tp.NAV_ODOM.name: {}}
+        self.records: dict[str, RecordSeries[Any]] = {}   # topic → its records
+        self.world: dict[int, dict[float, tuple[float, ...]]] = {}
+        self.joints: dict[float, tuple[float, ...]] = {}
+        self.names: tuple[str, ...] | None = None
+        self.status: dict[str, dict[str, str]] = {}
+        self.route: tuple[tuple[float, float], ...] | None = None
+        self.handlers: dict[str, Callable[[bytes, str], None]] = {
+            tp.TRUTH_ODOM.name: partial(self.odometry, tp.TRUTH_ODOM.name),
+            tp.NAV_ODOM.name: partial(self.odometry, tp.NAV_ODOM.name),
+            tp.GUIDANCE_STATE.name: self.guidance,
+            **{topic.name: partial(self.plane, topic.name) for topic in tp.PLANE_STATE.values()},
+            tp.ACTUATOR_STATE.name: self.actuators,
+            tp.WORLD_OBSTACLES.name: self.obstacles,
+            tp.MISSION_PATH.name: self.path,
+            **{topic.name: partial(self.diagnostic_status, topic.name)
+               for topic in (tp.MISSION_STATUS, tp.PLANT_STATUS, tp.LIMITER_STATUS)},
+        }
+
+    def _record(self, topic: str, t: float, record: Any) -> None:
+        series = self.records.get(topic)
+        if series is None:
+            series = self.records[topic] = RecordSeries(type(record), self.counts.get(topic, 0))
+        if series.kind is type(record):
+            series.append(t, record)
+
+    def odometry(self, topic: str, raw: bytes, msgtype: str) -> None:
+        t, pose, twist = _odometry(raw, msgtype)
+        x = mp.state_from_pose_twist(pose, twist)
+        if x is not None:
+            self.odom[topic][t] = x + _horizontal_covariance(raw, msgtype) if topic == tp.NAV_ODOM.name else x
+
+    def guidance(self, raw: bytes, msgtype: str) -> None:
+        """A /guidance/state; a key missing from an older bag reads as NaN."""
+        t, kv = _diagnostic_values(raw, msgtype)
+        g = codec(GuidanceOutput).decode(kv, complete=False)
+        if g is not None:
+            self._record(tp.GUIDANCE_STATE.name, t, g)
+
+    def plane(self, topic: str, raw: bytes, msgtype: str) -> None:
+        """A /control/<plane>/state: whichever diagnostics record it carries."""
+        t, kv = _diagnostic_values(raw, msgtype)
+        for kind in DIAGNOSTICS:
+            got = codec(kind).decode(kv, finite=False)
+            if got is not None:
+                self._record(topic, t, got)
+                return
+
+    def actuators(self, raw: bytes, msgtype: str) -> None:
+        t, key, arrays = _joint_state(raw, msgtype)
+        self.names = self.names or key
+        if key == self.names and all(len(a) == len(key) for a in arrays):
+            self.joints[t] = tuple(v for a in arrays for v in a)
+
+    def obstacles(self, raw: bytes, msgtype: str) -> None:
+        got = mp.obstacles_from_markers(TYPESTORE.deserialize_cdr(raw, msgtype))
+        if got is not None:
+            for o in got[1]:
+                self.world.setdefault(o.id, {})[got[0] / 1e9] = (o.north, o.east, o.radius, o.v_north, o.v_east)
+
+    def path(self, raw: bytes, msgtype: str) -> None:
+        msg = TYPESTORE.deserialize_cdr(raw, msgtype)
+        self.route = tuple(frames.enu_to_ned((p.pose.position.x, p.pose.position.y, 0.0))[:2]
+                           for p in msg.poses)
+
+    def diagnostic_status(self, topic: str, raw: bytes, msgtype: str) -> None:
+        msg = TYPESTORE.deserialize_cdr(raw, msgtype)
+        self.status[topic] = {'message': msg.message, **mp.status_values(msg)}
+
+
 def read_bag(path: Path, topics: Collection[tp.Topic] = DECODED) -> BagRecord:
     """Decode ``topics`` (default: all the analysis uses) of the bag at ``path`` (a directory
     or a .mcap file); the others are only counted."""
@@ -258,88 +324,32 @@ def read_bag(path: Path, topics: Collection[tp.Topic] = DECODED) -> BagRecord:
     warnings: list[str] = []
     counts: dict[str, int] = {}
     wanted = {t.name for t in topics}
-    odom: dict[str, dict[float, list[float]]] = {tp.TRUTH_ODOM.name: {}, tp.NAV_ODOM.name: {}}
-    guidance: dict[float, tuple[float, ...]] = {}
-    sliding: dict[float, tuple[float, ...]] = {}
-    adaptive: dict[str, dict[float, AdaptiveState]] = {}
-    plane_of = {tp.PLANE_STATE[p].name: p for p in (*ADAPTIVE_PLANES, 'heading')}
-    modes: dict[float, str] = {}
-    world: dict[int, dict[float, tuple[float, ...]]] = {}
-    joints: dict[float, tuple[float, ...]] = {}
-    names: tuple[str, ...] | None = None
-    status: dict[str, dict[str, str]] = {}
-    route = None
+    decoded = _Decoded(counts)
     rejected = 0
     for topic, msgtype, raw in _raw_messages(path, wanted, counts, warnings):
         try:
-            if topic in odom:
-                t, pose, twist = _odometry(raw, msgtype)
-                x = mp.state_from_pose_twist(pose, twist)
-                if x is not None:
-                    odom[topic][t] = x + _horizontal_covariance(raw, msgtype) if topic == tp.NAV_ODOM.name else x
-            elif topic == tp.GUIDANCE_STATE.name:
-                t, kv = _diagnostic_values(raw, msgtype)
-                row = _guidance_row(kv)
-                if row is not None:
-                    guidance[t] = row
-            elif topic in plane_of:
-                t, kv = _diagnostic_values(raw, msgtype)
-                sl = mp.sliding_from_values(kv)
-                ad = mp.adaptive_from_values(kv) if sl is None else None
-                if sl is not None and topic == tp.DEPTH_CONTROL_STATE.name:
-                    sliding[t] = (sl.sigma, sl.phi, sl.equivalent, float(sl.feasible))
-                elif sl is not None and sl.mode and topic == tp.HEADING_CONTROL_STATE.name:
-                    modes[t] = sl.mode
-                elif ad is not None:
-                    adaptive.setdefault(plane_of[topic], {})[t] = ad
-            elif topic == tp.ACTUATOR_STATE.name:
-                t, key, arrays = _joint_state(raw, msgtype)
-                names = names or key
-                if key == names and all(len(a) == len(key) for a in arrays):
-                    joints[t] = tuple(v for a in arrays for v in a)
-            elif topic == tp.WORLD_OBSTACLES.name:
-                got = mp.obstacles_from_markers(TYPESTORE.deserialize_cdr(raw, msgtype))
-                if got is not None:
-                    for o in got[1]:
-                        world.setdefault(o.id, {})[got[0] / 1e9] = (o.north, o.east, o.radius, o.v_north, o.v_east)
-            elif topic == tp.MISSION_PATH.name:
-                msg = TYPESTORE.deserialize_cdr(raw, msgtype)
-                route = tuple(frames.enu_to_ned((p.pose.position.x, p.pose.position.y, 0.0))[:2] for p in msg.poses)
-            else:
-                msg = TYPESTORE.deserialize_cdr(raw, msgtype)
-                status[topic] = {'message': msg.message, **mp.status_values(msg)}
-        except Exception:  # one message that will not decode, whatever the cause: counted, skipped
+            decoded.handlers[topic](raw, msgtype)
+        except _DECODE_ERRORS:   # one message that will not decode: counted, skipped
             rejected += 1
     if rejected:
         warnings.append(f'{rejected} messages could not be decoded and were skipped')
     metadata = _metadata(path)
+    records = {topic: series.sorted() for topic, series in decoded.records.items()}
     return BagRecord(
         path=path,
         counts=counts,
         warnings=tuple(warnings),
         metadata=metadata,
         planes=_planes(metadata),
-        truth=_series(odom[tp.TRUTH_ODOM.name]),
-        nav=_series(odom[tp.NAV_ODOM.name]),
-        guidance=_series(guidance),
-        route=route,
-        actuators=_joints(joints, names, metadata),
-        depth_control=_series(sliding),
-        status=status,
-        adaptive={plane: _adaptive(rows) for plane, rows in adaptive.items()},
-        obstacles={i: _series(rows) for i, rows in sorted(world.items())},
-        heading_modes=(np.array(sorted(modes)), tuple(modes[k] for k in sorted(modes))) if modes else None,
+        truth=_series(decoded.odom[tp.TRUTH_ODOM.name]),
+        nav=_series(decoded.odom[tp.NAV_ODOM.name]),
+        guidance=records.get(tp.GUIDANCE_STATE.name),
+        route=decoded.route,
+        actuators=_joints(decoded.joints, decoded.names, metadata),
+        status=decoded.status,
+        diagnostics={plane: records[topic.name] for plane, topic in tp.PLANE_STATE.items() if topic.name in records},
+        obstacles={i: _series(rows) for i, rows in sorted(decoded.world.items())},
     )
-
-
-def _adaptive(rows: dict[float, AdaptiveState]) -> AdaptiveSeries:
-    """The stamped states of one adaptive law (their first step's sizes throughout)."""
-    t = np.array(sorted(rows))
-    first = rows[t[0]]
-    keep = [k for k in t if len(rows[k].errors) == len(first.errors) and len(rows[k].estimates) == len(first.estimates)]
-    return AdaptiveSeries(np.array(keep), np.array([rows[k].errors for k in keep], dtype=float).reshape(len(keep), -1),
-                          np.array([rows[k].estimates for k in keep], dtype=float).reshape(len(keep), -1),
-                          np.array([rows[k].active for k in keep], dtype=bool))
 
 
 def _planes(metadata: dict[str, str]) -> dict[str, tuple[str, ...]]:
@@ -348,15 +358,3 @@ def _planes(metadata: dict[str, str]) -> dict[str, tuple[str, ...]]:
         return {str(plane): tuple(str(j) for j in joints) for plane, joints in raw.items()}
     except (ValueError, TypeError, AttributeError):
         return {}
-
-
-def _guidance_row(kv: dict[str, str]) -> tuple[float, ...] | None:
-    """GUIDANCE_COLUMNS of one /guidance/state; the vertical ones (absent before the depth
-    reference joined the contract) are NaN when missing."""
-    try:
-        row = (float(int(kv['waypoint'])), float(MODE_NAMES.index(kv['mode'])),
-               *(float(kv[k]) for k in GUIDANCE_COLUMNS[2:5]),
-               *(float(kv.get(k, 'nan')) for k in GUIDANCE_COLUMNS[5:]))
-    except (KeyError, ValueError):
-        return None
-    return row if all(map(math.isfinite, row[:5])) else None

@@ -19,6 +19,7 @@ from auv_analysis.tracking_metrics import tracking_metrics
 from auv_campaign.metrics import metrics_row
 from auv_campaign.runs import RunSpec
 from auv_config.scenario import load_scenario
+from auv_msgs_py.state import HORIZONTAL
 from auv_msgs_py.types import MODE_NAMES, Mode
 from auv_sim.headless import headless_metrics, run_headless
 
@@ -60,11 +61,11 @@ def execute(run: RunSpec, campaign: str) -> dict[str, Any]:
             row.update(outcome='complete', reason='')
         else:
             row.update(outcome='aborted', reason=res.aborted or 'the mission did not complete within its duration')
-        g = res.guidance
-        if gnc is not None and g is not None and len(g.waypoint) > 1:
-            m = len(g.waypoint)
-            tracked = (tracking_metrics(res.t[:m], res.x[:m, 6:8], g.reference, {}, None)
-                       if np.any(g.mode == MODE_NAMES.index(Mode.TRACK)) else None)
+        g = res.loop.guidance if res.loop is not None else None
+        if gnc is not None and g is not None and len(g) > 1:
+            m = len(g)
+            tracked = (tracking_metrics(res.t[:m], res.x[:m, HORIZONTAL], g['reference'], {}, None)
+                       if np.any(g['mode'] == MODE_NAMES.index(Mode.TRACK)) else None)
             row.update(metrics_row(headless_metrics(res, scenario), tracked, gnc.route.route, res.limiter,
                                    scenario.vehicle.actuator_names))
     except Exception as exc:   # a run's failure is a row, not the campaign's end

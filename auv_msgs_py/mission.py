@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from auv_msgs_py.frames import wrap_angle
+from auv_msgs_py.records import wire
 
 Point = tuple[float, float]
 
@@ -22,10 +23,10 @@ Point = tuple[float, float]
 class Segment:
     """Segment i: from ``start`` (waypoint i-1) to ``end`` (waypoint i)."""
 
-    start: Point
-    end: Point
+    start: Point = field(metadata=wire('start_north', 'start_east'))
+    end: Point = field(metadata=wire('end_north', 'end_east'))
     length: float   # L_i, Gao eq. (11)
-    heading: float  # ψ_i, Gao eq. (12), rad, NED (0 = north, π/2 = east)
+    heading: float = field(metadata=wire('heading_ned'))  # ψ_i, Gao eq. (12), rad, NED (0 = north, π/2 = east)
 
 
 @dataclass(frozen=True)

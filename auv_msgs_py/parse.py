@@ -8,7 +8,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from auv_msgs_py import frames
-from auv_msgs_py.mission import Segment
+from auv_msgs_py.records import codec
 from auv_msgs_py.types import (
     AdaptiveState,
     DepthReading,
@@ -17,27 +17,12 @@ from auv_msgs_py.types import (
     GuidanceOutput,
     ImuReading,
     Leg,
-    Mode,
+    LimiterStatus,
     Obstacle,
     SlidingState,
 )
 
 NS = 1_000_000_000
-
-
-#: /guidance/state keys (NED quantities suffixed _ned; angles rad, lengths m)
-GUIDANCE_KEYS = ('waypoint', 'mode', 'cross_track_error', 'path_heading_ned', 'heading_error',
-                 'desired_heading_ned', 'distance_to_go', 'reference_north', 'reference_east', 'along_track',
-                 'depth_reference', 'depth_reference_rate', 'desired_pitch', 'desired_speed',
-                 'reference_velocity_north', 'reference_velocity_east', 'reference_acceleration_north',
-                 'reference_acceleration_east')
-#: the keys a /guidance/state may lack (a bag from before they existed, another system): NaN
-OPTIONAL_GUIDANCE_KEYS = GUIDANCE_KEYS[12:]
-
-
-SLIDING_KEYS = ('sigma', 'phi', 'equivalent', 'feasible')
-#: /guidance/leg keys: the segment (NED, m; heading rad NED) and the along-track distance at its start
-LEG_KEYS = ('index', 'start_north', 'start_east', 'end_north', 'end_east', 'length', 'heading_ned', 'along_start')
 
 
 def to_ns(t: Any) -> int:
@@ -104,44 +89,15 @@ def status_values(msg: Any) -> dict[str, str]:
     return {kv.key: kv.value for kv in msg.values}
 
 
-def guidance_from_state(msg: Any) -> GuidanceOutput | None:
-    """The GuidanceOutput of a /guidance/state message, or None if malformed or not finite."""
-    return guidance_from_values(first_status_values(msg))
-
-
 def guidance_from_values(kv: Mapping[str, str] | None) -> GuidanceOutput | None:
-    """The GuidanceOutput of the key/values of a /guidance/state status, or None."""
-    try:
-        required = [k for k in GUIDANCE_KEYS[2:] if k not in OPTIONAL_GUIDANCE_KEYS]
-        numbers = [float(kv[k]) for k in required]  # type: ignore[index]
-        pitch, speed, vn, ve, an, ae = (float(kv.get(k, 'nan')) for k in OPTIONAL_GUIDANCE_KEYS)  # type: ignore[union-attr]
-        out = GuidanceOutput(
-            waypoint=int(kv['waypoint']), mode=Mode(kv['mode']),  # type: ignore[index]
-            cross_track_error=numbers[0], path_heading=numbers[1], heading_error=numbers[2],
-            desired_heading=numbers[3], distance_to_go=numbers[4], reference=(numbers[5], numbers[6]),
-            along_track=numbers[7], depth=numbers[8], depth_rate=numbers[9], desired_pitch=pitch,
-            desired_speed=speed, reference_velocity=(vn, ve), reference_acceleration=(an, ae),
-        )
-    except (KeyError, ValueError, TypeError, AttributeError):
-        return None
-    return out if all(map(math.isfinite, numbers)) else None
-
-
-def leg_from_state(msg: Any) -> Leg | None:
-    """The Leg of a /guidance/leg message, or None if malformed or not finite."""
-    return leg_from_values(first_status_values(msg))
+    """The GuidanceOutput of the key/values of a /guidance/state status, or None if malformed or not
+    finite."""
+    return None if kv is None else codec(GuidanceOutput).decode(kv)
 
 
 def leg_from_values(kv: Mapping[str, str] | None) -> Leg | None:
-    """The Leg of the key/values of a /guidance/leg status, or None."""
-    try:
-        n0, e0, n1, e1, length, heading, along = (float(kv[k]) for k in LEG_KEYS[1:])  # type: ignore[index]
-        index = int(kv['index'])  # type: ignore[index]
-    except (KeyError, ValueError, TypeError):
-        return None
-    if not all(map(math.isfinite, (n0, e0, n1, e1, length, heading, along))):
-        return None
-    return Leg(index, Segment((n0, e0), (n1, e1), length, heading), along)
+    """The Leg of the key/values of a /guidance/leg status, or None if malformed or not finite."""
+    return None if kv is None else codec(Leg).decode(kv)
 
 
 #: the marker namespaces of an obstacle's cylinder and velocity arrow, and the cylinders' height (m)
@@ -206,23 +162,14 @@ def command_from_fields(names_in: Sequence[str], arrays: Mapping[str, Sequence[f
 
 def adaptive_from_values(kv: Mapping[str, str]) -> AdaptiveState | None:
     """The AdaptiveState of the key/values of a /control/<plane>/state status (None: not one)."""
-    try:
-        errors, estimates = (_numbered(kv, prefix) for prefix in ('e', 'a'))
-        return AdaptiveState(errors, estimates, kv['active'] == 'True')
-    except (KeyError, ValueError):
-        return None
-
-
-def _numbered(kv: Mapping[str, str], prefix: str) -> tuple[float, ...]:
-    """The values of keys ``prefix``1, ``prefix``2, … in order."""
-    count = sum(1 for k in kv if k.startswith(prefix) and k[len(prefix):].isdigit())
-    return tuple(float(kv[f'{prefix}{i}']) for i in range(1, count + 1))
+    return codec(AdaptiveState).decode(kv, finite=False)
 
 
 def sliding_from_values(kv: Mapping[str, str]) -> SlidingState | None:
-    """The SlidingState of the key/values of a /control/<plane>/state status."""
-    try:
-        return SlidingState(float(kv['sigma']), float(kv['phi']), float(kv['equivalent']), kv['feasible'] == 'True',
-                            kv.get('mode', ''))
-    except (KeyError, ValueError):
-        return None
+    """The SlidingState of the key/values of a /control/<plane>/state status (None: not one)."""
+    return codec(SlidingState).decode(kv, finite=False)
+
+
+def limiter_from_values(kv: Mapping[str, str]) -> LimiterStatus | None:
+    """The LimiterStatus of the key/values of a /control/limiter_status (None: not one)."""
+    return codec(LimiterStatus).decode(kv, finite=False)

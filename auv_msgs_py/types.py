@@ -9,10 +9,11 @@ imports a core or ROS.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import StrEnum
 
 from auv_msgs_py.mission import Point, Segment
+from auv_msgs_py.records import by_name, numbered, wire
 
 
 @dataclass(frozen=True)
@@ -91,25 +92,42 @@ class Mode(StrEnum):
 MODE_NAMES = tuple(m.value for m in Mode)
 
 
+_NAN2 = (math.nan, math.nan)
+
+
 @dataclass(frozen=True)
 class GuidanceOutput:
-    """What the plane controllers and the analysis need of the guidance at one step."""
+    """What the plane controllers and the analysis need of the guidance at one step, on the wire as
+    /guidance/state (NED quantities keyed ``*_ned``, a point as its ``_north``/``_east`` pair; the
+    optional references only where the law gives them, NaN where it gives none):
 
-    waypoint: int            # index of the active target waypoint i (segment i-1 → i)
+    waypoint: index i of the active target waypoint (segment i-1 → i); cross_track_error: e, m,
+    + to starboard of the path; path_heading: ψ_i, rad NED; heading_error: ψ̃ = ψ + β - ψ_i, rad;
+    desired_heading: ψ_LOS in LOS mode, ψ_i in CTE mode, rad NED; distance_to_go: S_i, m;
+    reference: the look-ahead point (LOS) or the projection on the path (CTE), NED, m;
+    along_track: s, m along the route from its first waypoint; depth: D_d(s), m (down);
+    depth_rate: Ḋ_d, m/s; desired_pitch: θ_d, rad (+ nose up), for a law that steers the pitch;
+    desired_speed: u_d, m/s, for a speed law; reference_velocity, reference_acceleration: ṗ_d (m/s)
+    and p̈_d (m/s²), (N, E), of a trajectory reference.
+    """
+
+    waypoint: int
     mode: Mode
-    cross_track_error: float  # e, m, + to starboard of the path
-    path_heading: float       # ψ_i, rad NED
-    heading_error: float      # ψ̃ = ψ + β - ψ_i, rad
-    desired_heading: float    # ψ_LOS in LOS mode, ψ_i in CTE mode, rad NED
-    distance_to_go: float     # S_i, m
-    reference: Point          # look-ahead point (LOS) or projection on the path (CTE), NED
-    along_track: float        # s, m along the route from its first waypoint
-    depth: float              # D_d(s), m (down)
-    depth_rate: float         # Ḋ_d, m/s
-    desired_pitch: float = math.nan   # θ_d, rad (+ nose up), for a law that steers the pitch (NaN: none)
-    desired_speed: float = math.nan   # u_d, m/s, for a speed law (NaN: none, the propeller is off or fixed)
-    reference_velocity: Point = (math.nan, math.nan)       # ṗ_d (N, E), m/s, of a trajectory reference
-    reference_acceleration: Point = (math.nan, math.nan)   # p̈_d (N, E), m/s², of a trajectory reference
+    cross_track_error: float
+    path_heading: float = field(metadata=wire('path_heading_ned'))
+    heading_error: float
+    desired_heading: float = field(metadata=wire('desired_heading_ned'))
+    distance_to_go: float
+    reference: Point = field(metadata=wire('reference_north', 'reference_east'))
+    along_track: float
+    depth: float = field(metadata=wire('depth_reference'))
+    depth_rate: float = field(metadata=wire('depth_reference_rate'))
+    desired_pitch: float = math.nan
+    desired_speed: float = math.nan
+    reference_velocity: Point = field(default=_NAN2, metadata=wire('reference_velocity_north',
+                                                                   'reference_velocity_east'))
+    reference_acceleration: Point = field(default=_NAN2, metadata=wire('reference_acceleration_north',
+                                                                       'reference_acceleration_east'))
 
 
 @dataclass(frozen=True)
@@ -131,8 +149,8 @@ class AdaptiveState:
     the nine â₂ of the pitch law, e₃ and the six â₃ of the speed law) and whether it adapted this
     step (a law off in the present phase holds its estimates)."""
 
-    errors: tuple[float, ...]
-    estimates: tuple[float, ...]
+    errors: tuple[float, ...] = field(metadata=numbered('e'))
+    estimates: tuple[float, ...] = field(metadata=numbered('a'))
     active: bool
 
 
@@ -146,3 +164,22 @@ class SlidingState:
     equivalent: float
     feasible: bool
     mode: str = ''            # a law with modes (e.g. obstacle avoidance): the present one
+
+
+@dataclass(frozen=True)
+class JointSaturation:
+    """The fraction of commands the limiter clipped at a joint's amplitude and at its rate limit."""
+
+    name: str
+    amplitude_fraction: float = field(metadata=wire('amplitude_fraction', fmt='.4f'))
+    rate_fraction: float = field(metadata=wire('rate_fraction', fmt='.4f'))
+
+
+@dataclass(frozen=True)
+class LimiterStatus:
+    """The limiter's counts (/control/limiter_status): commands rejected as non-finite, whether the
+    failsafe is on, and each joint's saturation fractions (keys ``<joint>.amplitude_fraction``)."""
+
+    rejected: int
+    failsafe: bool
+    joints: tuple[JointSaturation, ...] = field(metadata=by_name())

@@ -27,17 +27,8 @@ from std_msgs.msg import Header
 from visualization_msgs.msg import Marker, MarkerArray
 
 from auv_msgs_py import cdr, frames
-from auv_msgs_py.parse import (
-    GUIDANCE_KEYS,
-    LEG_KEYS,
-    NS,
-    OBSTACLE_HEIGHT,
-    OBSTACLE_NS,
-    OPTIONAL_GUIDANCE_KEYS,
-    SLIDING_KEYS,
-    VELOCITY_NS,
-    command_from_fields,
-)
+from auv_msgs_py.parse import NS, OBSTACLE_HEIGHT, OBSTACLE_NS, VELOCITY_NS, command_from_fields
+from auv_msgs_py.records import codec
 from auv_msgs_py.types import (
     AdaptiveState,
     DvlReading,
@@ -45,6 +36,7 @@ from auv_msgs_py.types import (
     GuidanceOutput,
     ImuReading,
     Leg,
+    LimiterStatus,
     Obstacle,
     Reading,
     SlidingState,
@@ -197,6 +189,11 @@ def command_from_joint_state(msg: JointState, names: Sequence[str], fields: Sequ
                                names, fields, previous)
 
 
+def limiter_status(s: LimiterStatus) -> DiagnosticStatus:
+    """/control/limiter_status: the limiter's counts and each joint's saturation fractions."""
+    return status('limiter', 'running', '', dict(codec(LimiterStatus).encode(s)))
+
+
 def status(name: str, state: str, reason: str = '', values: Mapping[str, object] | None = None,
            error: bool = False) -> DiagnosticStatus:
     """A DiagnosticStatus with message = state and key/values {state, reason, ...}."""
@@ -222,22 +219,12 @@ def _diagnostic_array_cdr(t_ns: int, frame: str, level: int, name: str, message:
             .octet(level).string(name).string(message).string('auv_gnc').key_values(values).data())
 
 
-def _exact(v: object) -> str:
-    """A value as diagnostic text: a float as its repr (the receiver parses back the same bits)."""
-    return repr(v) if isinstance(v, float) else str(v)
-
-
 def guidance_state_cdr(t_ns: int, g: GuidanceOutput) -> bytes:
     """/guidance/state, serialized: one DiagnosticStatus 'guidance' whose values carry ``g`` exactly
-    (floats as repr, so the receiver parses back the same bits); the optional references (pitch,
-    speed, the reference's velocity and acceleration) only where the law gives them (not NaN:
-    the parser reads a missing one as NaN)."""
-    values = (g.waypoint, g.mode.value, g.cross_track_error, g.path_heading, g.heading_error,
-              g.desired_heading, g.distance_to_go, g.reference[0], g.reference[1], g.along_track, g.depth,
-              g.depth_rate, g.desired_pitch, g.desired_speed, *g.reference_velocity, *g.reference_acceleration)
+    (``auv_msgs_py.records``: floats as repr; the optional references only where the law gives
+    them)."""
     return _diagnostic_array_cdr(t_ns, frames.MAP_FRAME, cdr.OK, 'guidance', g.mode.value,
-                                 [(k, _exact(v)) for k, v in zip(GUIDANCE_KEYS, values, strict=True)
-                                  if not (k in OPTIONAL_GUIDANCE_KEYS and math.isnan(v))])
+                                 codec(GuidanceOutput).encode(g))
 
 
 def guidance_state(t_ns: int, g: GuidanceOutput) -> DiagnosticArray:
@@ -248,10 +235,7 @@ def guidance_state(t_ns: int, g: GuidanceOutput) -> DiagnosticArray:
 def leg_state_cdr(t_ns: int, leg: Leg) -> bytes:
     """/guidance/leg, serialized: one DiagnosticStatus 'leg' with the active segment and the
     along-track distance at its start (floats as repr: the guidance parses back the same bits)."""
-    s = leg.segment
-    values = (leg.index, *s.start, *s.end, s.length, s.heading, leg.along_start)
-    return _diagnostic_array_cdr(t_ns, frames.MAP_NED_FRAME, cdr.OK, 'leg', f'leg {leg.index}',
-                                 [(k, _exact(v)) for k, v in zip(LEG_KEYS, values, strict=True)])
+    return _diagnostic_array_cdr(t_ns, frames.MAP_NED_FRAME, cdr.OK, 'leg', f'leg {leg.index}', codec(Leg).encode(leg))
 
 
 def leg_state(t_ns: int, leg: Leg) -> DiagnosticArray:
@@ -261,18 +245,13 @@ def leg_state(t_ns: int, leg: Leg) -> DiagnosticArray:
 
 def controller_state_cdr(t_ns: int, plane: str, s: SlidingState | AdaptiveState) -> bytes:
     """/control/<plane>/state, serialized: one DiagnosticStatus ``plane``. A sliding-mode law's σ,
-    φ, equivalent command (rad) and feasibility, and its ``mode`` if it has one (floats as repr:
-    exact; level WARN when infeasible); an adaptive law's errors ``e1``, ``e2``, … and estimates
-    ``a1``, ``a2``, … and ``active``."""
+    φ, equivalent command (rad) and feasibility, and its ``mode`` if it has one (level WARN when
+    infeasible); an adaptive law's errors ``e1``, ``e2``, … and estimates ``a1``, ``a2``, … and
+    ``active`` (floats as repr: exact)."""
+    values = codec(type(s)).encode(s)
     if isinstance(s, AdaptiveState):
-        values = [*((f'e{i}', repr(float(v))) for i, v in enumerate(s.errors, start=1)),
-                  *((f'a{i}', repr(float(v))) for i, v in enumerate(s.estimates, start=1)),
-                  ('active', str(s.active))]
         return _diagnostic_array_cdr(t_ns, frames.BASE_FRD_FRAME, cdr.OK, plane,
                                      'adapting' if s.active else 'holding', values)
-    values = [(k, _exact(v)) for k, v in zip(SLIDING_KEYS, (s.sigma, s.phi, s.equivalent, s.feasible), strict=True)]
-    if s.mode:
-        values.append(('mode', s.mode))
     return _diagnostic_array_cdr(t_ns, frames.BASE_FRD_FRAME, cdr.OK if s.feasible else cdr.WARN, plane,
                                  'sliding' if s.feasible else 'limits bind', values)
 

@@ -18,6 +18,7 @@ from auv_config.errors import ConfigError
 from auv_config.scenario import MODES, Scenario, list_scenarios, load_scenario
 from auv_config.sensors import list_presets, preset_description
 from auv_dynamics.errors import DivergenceError
+from auv_msgs_py import parse as mp
 from auv_msgs_py.node_kinds import RECORDER
 from auv_ros.domains import DomainError
 from auv_sim.errors import LaunchError
@@ -147,12 +148,11 @@ def _summary_lines(result: RunResult, bag_state: str | None) -> list[str]:
             f'plant steps : {steps}, timed out {plant.get("timeouts", "?")}, '
             f'rejected commands {plant.get("rejected", "?")}',
         ]
-    sat = {k: v for k, v in result.limiter.items() if k.endswith('_fraction')}
-    if sat:
-        joints = sorted({k.split('.')[0] for k in sat})
+    limiter = mp.limiter_from_values(result.limiter)
+    if limiter is not None and limiter.joints:
         lines.append('saturation  : ' + ', '.join(
-            f'{j} amp {float(sat[f"{j}.amplitude_fraction"]):.1%} rate {float(sat[f"{j}.rate_fraction"]):.1%}'
-            for j in joints))
+            f'{j.name} amp {j.amplitude_fraction:.1%} rate {j.rate_fraction:.1%}'
+            for j in sorted(limiter.joints, key=lambda j: j.name)))
     if result.bag is not None and bag_state is not None:
         lines.append(f'bag         : {result.bag}' + {
             'ok': '',
@@ -172,7 +172,7 @@ def _run_headless(scenario: Scenario) -> int:
           f'{res.t[-1]:.1f} s simulated in {wall:.2f} s ({res.t[-1] / wall:.0f}x real time)')
     if res.aborted is not None:
         print(f'mission aborted: {res.aborted}')
-    if scenario.gnc is not None and len(res.guidance.waypoint) > 0:
+    if res.loop is not None and len(res.loop.guidance) > 0:
         for line in headless_metrics(res, scenario).lines():
             print(line)
     return 0 if res.complete else 1

@@ -24,6 +24,7 @@ from rosgraph_msgs.msg import Clock
 from auv_config.gnc import build_command
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_msgs_py.types import JointSaturation, LimiterStatus
 from auv_ros import messages as mm
 from auv_ros import raw_inputs
 from auv_ros.runtime import ScenarioNode, main_for
@@ -88,11 +89,9 @@ class LimiterNode(ScenarioNode):
             self._answer(self._now_ns, None)
 
     def _publish_status(self) -> None:
-        values: dict[str, object] = {'rejected': self.limiter.rejected, 'failsafe': self.stage.failsafe}
-        for name, st in zip(self.joint_names, self.limiter.stats, strict=True):
-            values[f'{name}.amplitude_fraction'] = f'{st.amplitude_fraction:.4f}'
-            values[f'{name}.rate_fraction'] = f'{st.rate_fraction:.4f}'
-        self._status.publish(mm.status('limiter', 'running', '', values))
+        joints = tuple(JointSaturation(name, st.amplitude_fraction, st.rate_fraction)
+                       for name, st in zip(self.joint_names, self.limiter.stats, strict=True))
+        self._status.publish(mm.limiter_status(LimiterStatus(self.limiter.rejected, self.stage.failsafe, joints)))
 
     def close(self) -> None:
         self._publish_status()

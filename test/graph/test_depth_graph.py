@@ -16,7 +16,7 @@ from repo_paths import SCENARIOS
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
-from auv_analysis.analysis import analyze, closed_loop_trace
+from auv_analysis.analysis import analyze, record_trace
 from auv_bag.reader import read_bag
 from auv_config.scenario import load_scenario
 from auv_msgs_py import topics as tp
@@ -50,9 +50,9 @@ def test_depth_step_in_process_settles_within_limits_and_equals_headless(tmp_pat
     assert result.plant['timeouts'] == '0'
     assert float(result.limiter['stern_plane.amplitude_fraction']) == 0.0
     res = run_headless(scenario)
-    trace = closed_loop_trace(read_bag(bag))
+    trace = record_trace(read_bag(bag))
     m = len(trace.t)
-    assert m == len(res.guidance.waypoint)
+    assert m == len(res.loop.guidance)
     np.testing.assert_allclose(trace.depth, res.x[:m, 8], rtol=0, atol=1e-6)
     (step,) = analyze(read_bag(bag)).run.depth.steps
     (same,) = headless_metrics(res, scenario).depth.steps
@@ -66,7 +66,9 @@ def test_depth_step_in_process_settles_within_limits_and_equals_headless(tmp_pat
             kv = {v.key: v.value for v in reader.deserialize(raw, conn.msgtype).status[0].values}
             sliding.append((float(kv['sigma']), float(kv['phi'])))
     assert len(sliding) == m
-    np.testing.assert_allclose(np.array(sliding), res.guidance.sliding[:m, :2], rtol=0, atol=1e-6)
+    depth = res.loop.diagnostics['depth']
+    np.testing.assert_allclose(np.array(sliding), np.column_stack([depth['sigma'], depth['phi']])[:m], rtol=0,
+                               atol=1e-6)
     stern = np.array(res.actuators[:m, 1])
     assert np.all(np.abs(stern) <= math.radians(60.0))
     assert np.all(np.abs(np.diff(stern)) <= math.radians(20.0) * 0.05 + 1e-9)

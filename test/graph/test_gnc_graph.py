@@ -23,7 +23,7 @@ from rosbags.highlevel import AnyReader
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
-from auv_analysis.analysis import analyze, closed_loop_trace
+from auv_analysis.analysis import analyze, record_trace
 from auv_bag.reader import read_bag
 from auv_config.scenario import load_scenario
 from auv_msgs_py import parse as mp
@@ -43,12 +43,12 @@ def test_s_route_in_process_equals_headless(tmp_path: Path) -> None:
     scenario = load_scenario('gao2012_s_route')
     bag = tmp_path / 'bag'
     run_graph('gao2012_s_route', bag)
-    trace = closed_loop_trace(read_bag(bag))
+    trace = record_trace(read_bag(bag))
     res = run_headless(scenario)
-    m = len(res.guidance.waypoint)
+    m = len(res.loop.guidance)
     assert len(trace.t) == m
     np.testing.assert_allclose(trace.truth_ne, res.x[:m, 6:8], rtol=0, atol=1e-6)
-    np.testing.assert_array_equal(trace.waypoint, res.guidance.waypoint)
+    np.testing.assert_array_equal(trace.waypoint, res.loop.guidance['waypoint'])
     from_bag, headless = analyze(read_bag(bag)).run.route, headless_metrics(res, scenario).route
     assert from_bag.reached == headless.reached == (1, 2, 3, 4, 5, 6, 7)
     assert max(leg.max for leg in from_bag.legs) < 1.2
@@ -157,8 +157,8 @@ def test_the_graph_and_headless_stop_alike_when_the_budget_is_spent(tmp_path: Pa
     assert not result.ok
     assert result.reason == f'mission aborted: {reason}'
     assert result.plant['steps'] == '240' and result.plant['sim_time'] == '12.000'
-    trace = closed_loop_trace(read_bag(bag))
-    m = len(res.guidance.waypoint)
+    trace = record_trace(read_bag(bag))
+    m = len(res.loop.guidance)
     assert len(trace.t) == m == 240
     np.testing.assert_allclose(trace.truth_ne, res.x[:m, 6:8], rtol=0, atol=1e-6)
 
@@ -173,16 +173,17 @@ def test_a_glitching_imu_is_rejected_alike_in_the_graph_and_headless(tmp_path: P
     path.write_text(yaml.safe_dump(data))
     scenario = load_scenario(str(path))
     res = run_headless(scenario)
-    assert np.all(np.isfinite(res.guidance.nav))
+    assert np.all(np.isfinite(res.loop.nav.values))
     clean = run_headless(load_scenario('gao2012_s_route'), duration=6.0)
-    assert not np.array_equal(res.guidance.nav[:120], clean.guidance.nav[:120])   # the glitch mattered
+    assert not np.array_equal(res.loop.nav.values[:120, :12], clean.loop.nav.values[:120, :12])   # the glitch mattered
     bag = tmp_path / 'bag'
     result = run_in_process(scenario, RunOptions(str(path), None, None, 'lockstep', bag, True, quiet=True))
     assert result.reason == 'mission aborted: duration 6 s spent with 0 of 7 waypoints reached'
     record = read_bag(bag, [tp.NAV_ODOM, tp.TRUTH_ODOM])
-    np.testing.assert_allclose(record.nav.values[:120, :12], res.guidance.nav, rtol=0, atol=1e-6)  # + 6 s, unguided
+    nav = res.loop.nav.values
+    np.testing.assert_allclose(record.nav.values[:120, :12], nav[:, :12], rtol=0, atol=1e-6)  # + 6 s, unguided
     # the EKF's covariance crosses on /nav/odom (ENU there) and comes back to the headless one
-    np.testing.assert_allclose(record.nav.values[:120, 12:], res.guidance.nav_covariance, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(record.nav.values[:120, 12:], nav[:, 12:], rtol=1e-12, atol=0)
     with AnyReader([bag], default_typestore=TYPESTORE) as reader:
         imu = [reader.deserialize(raw, c.msgtype) for c, _, raw in
                reader.messages(connections=[c for c in reader.connections if c.topic == tp.IMU.name])]

@@ -60,7 +60,8 @@ def test_waves_move_the_depth_more_than_calm_water() -> None:
 
 def test_boundary_layer_adapts_at_the_steps_and_rests_on_the_level_legs() -> None:
     res, _ = _run('gao2012_z_depth', 'calm')
-    _, phi, _, feasible = res.guidance.sliding.T
+    depth = res.loop.diagnostics['depth']
+    phi, feasible = depth['phi'], depth['feasible']
     phi0 = 3.0
     assert phi.max() > 35.0                          # widened to |σ| at the 40 m steps (45)
     assert np.mean(phi == phi0) > 0.5                # the nominal layer most of the time

@@ -24,6 +24,7 @@ from auv_guidance.waypoint_los import GuoLosGuidance, GuoLosParams
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.frames import wrap_angle
 from auv_msgs_py.mission import Route
+from auv_msgs_py.state import View
 from auv_msgs_py.types import Leg, Mode
 from auv_sim.headless import headless_metrics, run_headless
 
@@ -114,9 +115,8 @@ def test_the_balanced_controller_holds_the_heading_tighter_than_the_slope_one() 
         sc = load_scenario('guo2003_square', sets=sets)
         res = run_headless(sc)
         assert res.complete
-        g = res.guidance
-        error = np.array([wrap_angle(p - d) for p, d in zip(res.x[:len(g.desired_heading), 11], g.desired_heading,
-                                                            strict=True)])
+        desired = res.loop.guidance['desired_heading']
+        error = np.array([wrap_angle(p - d) for p, d in zip(res.x[:len(desired), View.YAW], desired, strict=True)])
         t = res.t[:len(error)]
         spread.append(np.sqrt(np.mean(error[(t > 15.0) & (t < 70.0)] ** 2)))   # leg 1, after the start
     assert spread[0] < 0.75 * spread[1]
@@ -156,11 +156,12 @@ def test_the_square_route_as_a_graph_is_the_headless_run(tmp_path: Path, sets: t
     assert {'heading', 'smflc_transfer', 'smflc_slope_contours', 'heading_uncertainty'} <= set(report.figures)
     design = sc.gnc.designs['heading']
     res = run_headless(sc)
-    g, m = res.guidance, len(res.guidance.waypoint)
+    g, nav = res.loop.guidance, res.loop.nav.values
+    m = len(g)
     pair = thrust_pair(design['allocation'])
     moment = pair.forces(res.actuators[:m, 0], res.actuators[:m, 1])[1]
-    expected = heading_uncertainty(res.t[:m], g.nav[:, 11], g.nav[:, 5], g.desired_heading, g.waypoint, moment,
-                                   design)
+    expected = heading_uncertainty(res.t[:m], nav[:, View.YAW], nav[:, View.R], g['desired_heading'], g['waypoint'],
+                                   moment, design)
     recorded = analyze(read_bag(bag)).uncertainty
     assert recorded is not None and recorded.bound == pytest.approx(expected.bound, rel=1e-9)
     assert expected.bound > design['uncertainty']   # our hull's Munk moment: more than the paper's F

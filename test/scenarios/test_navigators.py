@@ -20,6 +20,7 @@ from auv_dynamics.sensors import ATMOSPHERE_PA, NO_LOCK
 from auv_guidance.dead_reckoning import DeadReckoning, DeadReckoningParams
 from auv_guidance.ekf import ExtendedKalmanFilter
 from auv_guidance.sensor_watch import SensorWatch
+from auv_msgs_py.state import HORIZONTAL, POSITION
 from auv_msgs_py.types import DepthReading, DvlReading, ImuReading
 from auv_sim.headless import headless_metrics, run_headless
 
@@ -78,9 +79,9 @@ def _horizontal_error(sets: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, np
     """Time, horizontal error of the estimate and slant range to the USBL transceiver, per step."""
     sc = load_scenario('gao2012_s_route', sets=('sensors={preset: low_cost, usbl: {}}', *sets))
     res = run_headless(sc, duration=600.0)
-    g = res.guidance
-    x = res.x[:len(g.nav)]
-    return res.t[:len(g.nav)], np.hypot(*(g.nav[:, 6:8] - x[:, 6:8]).T), np.hypot(*x[:, 6:9].T)
+    nav = res.loop.nav.values
+    x = res.x[:len(nav)]
+    return res.t[:len(nav)], np.hypot(*(nav[:, HORIZONTAL] - x[:, HORIZONTAL]).T), np.hypot(*x[:, POSITION].T)
 
 
 def test_usbl_fixes_bound_the_ekf_error_where_the_unaided_filters_drift() -> None:

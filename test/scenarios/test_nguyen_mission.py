@@ -17,7 +17,8 @@ from auv_analysis.report import analyze_bag
 from auv_bag.reader import read_bag
 from auv_config.scenario import load_scenario
 from auv_control.adaptive import ParameterBox
-from auv_msgs_py.types import MODE_NAMES, Mode
+from auv_msgs_py.state import View
+from auv_msgs_py.types import MODE_NAMES, AdaptiveState, Mode
 from auv_sim.headless import headless_metrics, run_headless
 
 NAME = 'nguyen2020_dive_cruise_ascend'
@@ -38,18 +39,19 @@ def test_the_mission_dives_cruises_and_surfaces(mission) -> None:
     cruise = g.phases[1]
     assert 290.0 < cruise.duration < 340.0                          # 300 m at 1 m/s
     assert g.cruise_depth_rms < 0.3 and g.cruise_speed_rms < 0.05   # 200 m held, 1 m/s held
-    assert abs(res.x[-1, 8] - 5.0) < 2.0                             # back up the path to 5 m
-    n = len(res.guidance.mode)
+    assert abs(res.x[-1, View.DOWN] - 5.0) < 2.0                             # back up the path to 5 m
+    g = res.loop.guidance
+    n = len(g)
     t, x = res.t[:n], res.x[:n]
-    steady = (res.guidance.mode == MODE_NAMES.index(Mode.GLIDE)) & (t > 300.0)
-    err = x[steady, 10] - res.guidance.desired_pitch[steady]
+    steady = (g['mode'] == MODE_NAMES.index(Mode.GLIDE)) & (t > 300.0)
+    err = x[steady, View.PITCH] - g['desired_pitch'][steady]
     assert np.degrees(np.sqrt(np.mean(err**2))) < 3.0               # the disturbance's small oscillation
     (k0, k1) = np.flatnonzero(steady)[[0, -1]]
-    path = math.atan2(x[k1, 8] - x[k0, 8], res.guidance.along[k1] - res.guidance.along[k0])
+    path = math.atan2(x[k1, View.DOWN] - x[k0, View.DOWN], g['along_track'][k1] - g['along_track'][k0])
     assert math.degrees(path) == pytest.approx(30.0, abs=0.5)       # down the 30° line
     # flown nose down by less: the trimmed glide's angle of attack, 5.5° (hybrid_glider.glide_trim), and
     # the vertical LOS's correction for the heave the trim leaves out (1-2° across sensor suites and seeds)
-    assert np.degrees(np.mean(x[steady, 10])) == pytest.approx(-30.0 + 5.5, abs=2.0)
+    assert np.degrees(np.mean(x[steady, View.PITCH])) == pytest.approx(-30.0 + 5.5, abs=2.0)
 
 
 def test_the_propeller_runs_only_in_the_cruise(mission) -> None:
@@ -57,7 +59,7 @@ def test_the_propeller_runs_only_in_the_cruise(mission) -> None:
     rate limit (20 N/s) has brought it down in the ascent."""
     sc, res, _ = mission
     j = [a.name for a in sc.vehicle.actuators].index('propeller')
-    mode = res.guidance.mode
+    mode = res.loop.guidance['mode']
     thrust = res.commands[:len(mode), j]
     cruise = np.flatnonzero(mode == MODE_NAMES.index(Mode.CRUISE))
     assert np.all(thrust[:cruise[0]] == 0.0) and np.all(thrust[cruise[-1] + 11:] == 0.0)
@@ -71,7 +73,7 @@ def test_the_estimates_stay_in_their_boxes_over_the_mission(mission) -> None:
     designs = sc.gnc.designs
     for plane, nominal in (('depth', designs['depth']['initial']), ('speed', designs['speed']['initial'])):
         box = ParameterBox.around(tuple(nominal), 0.5, 1.0)
-        est = res.guidance.estimates[plane]
+        est = res.loop.diagnostics[plane]['estimates']
         assert np.all(est >= np.array(box.low) - 1e-12) and np.all(est <= np.array(box.high) + 1e-12), plane
         assert np.isfinite(est).all()
 
@@ -87,7 +89,8 @@ def test_the_mission_as_a_graph_is_the_headless_run(tmp_path: Path) -> None:
     assert {'vertical_trajectory', 'pitch', 'speed', 'adaptive_errors', 'pitch_estimates',
             'speed_estimates'} <= set(report.figures)
     record = read_bag(bag)
-    assert record.adaptive['depth'].estimates.shape[1] == 9 and record.adaptive['speed'].estimates.shape[1] == 6
+    adaptive = record.plane_diagnostics(AdaptiveState)
+    assert adaptive['depth']['estimates'].shape[1] == 9 and adaptive['speed']['estimates'].shape[1] == 6
     m = analyze(record).metrics
     assert [p['phase'] for p in m['glider']['phases']] == ['glide', 'cruise', 'ascend']
     assert math.isfinite(m['glider']['cruise_depth_rms'])

@@ -58,10 +58,10 @@ def test_current_and_waves_make_the_tracking_a_little_worse() -> None:
 @pytest.mark.parametrize('sea', SEAS)
 def test_los_mode_engages_at_every_turn(sea: str) -> None:
     res, m = _run(sea)
-    g = res.guidance
-    assert g is not None and m.mode_time['los'] > 0
-    for k in g.reached_at[:-1]:  # every waypoint but the last is a 90° turn
-        assert np.any(g.mode[k:k + 200] == 1), f'no LOS mode within 10 s of the switch at step {k}'
+    assert res.loop is not None and m.mode_time['los'] > 0
+    g = res.loop.guidance
+    for k in np.flatnonzero(np.diff(g['waypoint'])) + 1:  # every waypoint but the last is a 90° turn
+        assert np.any(g['mode'][k:k + 200] == 1), f'no LOS mode within 10 s of the switch at step {k}'
 
 
 @pytest.mark.parametrize('sea', SEAS)

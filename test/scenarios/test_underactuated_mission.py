@@ -15,6 +15,7 @@ from auv_bag.reader import read_bag
 from auv_config.scenario import load_scenario
 from auv_control import underactuated_smc
 from auv_msgs_py import topics as tp
+from auv_msgs_py.state import HORIZONTAL
 from auv_sim.headless import run_headless
 
 #: the circle the avoidance keeps round the vehicle (AvoidanceParams.vehicle_radius), m
@@ -30,9 +31,10 @@ def _tracking_error(name: str, sets: tuple[str, ...] = (), seed: int | None = No
     res = run_headless(sc)
     assert res.complete
     ref = sc.gnc.guidance.params.reference
-    m = len(res.guidance.nav)
+    nav = res.loop.nav.values
+    m = len(nav)
     p = np.array([ref.position(t) for t in res.t[:m]])
-    return res.t[:m], np.hypot(*(res.x[:m, 6:8] - p).T), np.hypot(*(res.guidance.nav[:, 6:8] - p).T)
+    return res.t[:m], np.hypot(*(res.x[:m, HORIZONTAL] - p).T), np.hypot(*(nav[:, HORIZONTAL] - p).T)
 
 
 @pytest.mark.parametrize(('name', 'after'), [('underactuated_circle', 80.0), ('underactuated_sinusoid', 50.0)])

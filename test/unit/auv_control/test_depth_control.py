@@ -94,8 +94,8 @@ def test_boundary_layer_satisfies_45_to_47_over_a_recorded_z_run() -> None:
     within ±60° and within 20°/s of the previous one; infeasible steps are rare."""
     sc = load_scenario('gao2012_z_depth', sea='waves')
     res = run_headless(sc, duration=300.0)
-    g = res.guidance
-    sigma, phi, equivalent, feasible = g.sliding.T
+    s = res.loop.diagnostics['depth']
+    sigma, phi, equivalent, feasible = (s[k] for k in ('sigma', 'phi', 'equivalent', 'feasible'))
     tuned = sc.gnc.controllers['depth'].params
     p, joint = tuned.params, tuned.joint
     law = DepthSmc(p, joint)

@@ -11,7 +11,8 @@ from auv_guidance.vertical_los import VerticalLosGuidance, VerticalLosParams, de
 from auv_msgs_py import parse as mp
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Route
-from auv_msgs_py.types import AdaptiveState, Leg, Mode
+from auv_msgs_py.records import codec
+from auv_msgs_py.types import AdaptiveState, GuidanceOutput, Leg, Mode
 from auv_ros import messages as mm
 
 #: dive at 30° to 200 m, 300 m level, climb at 30° to 5 m (the scenario's shape)
@@ -71,6 +72,7 @@ def test_a_guidance_state_without_the_vertical_references_reads_as_nan() -> None
                                                                                Leg(1, ROUTE.segments[0], 0.0))
     kv = mp.first_status_values(mm.guidance_state(1, g))
     assert repr(mp.guidance_from_values(kv)) == repr(g)   # every field, NaN included, bit for bit
-    old = {k: v for k, v in kv.items() if k not in mp.OPTIONAL_GUIDANCE_KEYS}
+    optional = {k for c in codec(GuidanceOutput).columns if c.optional for k in c.keys}
+    old = {k: v for k, v in kv.items() if k not in optional}
     back = mp.guidance_from_values(old)
     assert back is not None and math.isnan(back.desired_pitch) and math.isnan(back.desired_speed)
