@@ -35,5 +35,23 @@ bench: venv
 	$(PY) bench/bench_analysis.py
 	$(PY) bench/bench_campaign.py
 
+# The docs site (docs/, mkdocs.yml): its tools, pinned apart, go into the same .venv.
+DOCS_STAMP := $(VENV)/.installed-docs
+
+.PHONY: docs docs-serve
+
+$(DOCS_STAMP): requirements-docs.txt $(STAMP)
+	$(PY) -m pip install --quiet -r requirements-docs.txt
+	touch $(DOCS_STAMP)
+
+docs: $(DOCS_STAMP)
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --site-dir site
+
+docs-serve: $(DOCS_STAMP)
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs serve
+
+# make test also builds the docs strictly (no broken link, no missing page, no warning)
+test: docs
+
 clean:
 	rm -rf $(VENV) runs .pytest_cache

@@ -1,15 +1,19 @@
 """The node-kind table is the one list of node kinds: every kind's module has its entry function
-and node class, setup.py's console scripts are derived from it, the README names every kind, and
-the scenario's default node set and the graph's endpoints come from it."""
+and node class, setup.py's console scripts are derived from it, the docs' contract page lists every
+kind and every topic (generated from the table and the topics module at build time), and the
+scenario's default node set and the graph's endpoints come from it."""
 
 from __future__ import annotations
 
-import importlib
+import importlib.util
+import logging
 import re
+from types import ModuleType
 
 from repo_paths import ROOT
 
 from auv_config.scenario import load_scenario
+from auv_msgs_py import topics as tp
 from auv_msgs_py.node_kinds import KINDS, console_scripts
 from auv_ros.graph import GraphSpec, endpoints
 from auv_ros.registry import node_class
@@ -29,10 +33,32 @@ def test_installed_console_scripts_are_the_table() -> None:
     assert installed == dict(line.split(' = ') for line in console_scripts())
 
 
-def test_the_readme_names_every_node_kind() -> None:
-    readme = (ROOT / 'README.md').read_text()
-    named = set(re.findall(r'`([a-z_]+)`', readme.split('Nodes:')[1].split('\n\n')[0]))
-    assert named == set(KINDS)
+def _contract_hook() -> ModuleType:
+    spec = importlib.util.spec_from_file_location('docs_contract_hook', ROOT / 'docs' / 'hooks' / 'contract.py')
+    assert spec is not None and spec.loader is not None
+    hook = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hook)
+    return hook
+
+
+def _rows(page: str) -> set[str]:
+    return set(re.findall(r'^\| (?:\[)?`([a-z_/]+)`', page, re.MULTILINE))
+
+
+def test_the_contract_page_lists_every_node_kind_and_topic() -> None:
+    page = _contract_hook().render((ROOT / 'docs' / 'contract.md').read_text(encoding='utf-8'))
+    assert set(KINDS) <= _rows(page)
+    assert {t.name for t in tp.BY_NAME.values()} <= _rows(page)
+    assert '<!-- generated' not in page
+
+
+def test_a_topic_added_to_the_topics_module_shows_up_and_stale_prose_warns(monkeypatch, caplog) -> None:
+    hook = _contract_hook()
+    monkeypatch.setattr(tp, 'NEW_TOPIC', tp.Topic('/new/topic', 'std_msgs/msg/String'), raising=False)
+    with caplog.at_level(logging.WARNING):
+        page = hook.render('<!-- generated: topics -->\n<!-- generated: node-kinds -->\n\n### `/gone` {#gone}\n')
+    assert '/new/topic' in _rows(page)
+    assert any('/gone' in r.getMessage() for r in caplog.records)
 
 
 def test_default_node_sets_and_endpoints_come_from_the_table() -> None:
