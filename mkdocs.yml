@@ -77,6 +77,8 @@ nav:
       - Underactuated SMC with obstacle avoidance: papers/underactuated-smc.md
   - Vehicle models:
       - NPS AUV II: models/nps-auv2.md
+      - AUV-HM1 and Maritime I: models/planar-twin-thruster.md
+      - Hybrid glider: models/hybrid-glider.md
       - Water and waves: models/water-and-waves.md
   - Navigation: navigation.md
   - Campaigns: campaigns.md

@@ -1,19 +1,16 @@
 """The parts the adaptive sliding-mode laws of Nguyen et al. 2020 share (``backstepping_pitch``, eqs.
 (12)-(22), and ``adaptive_speed``, eqs. (23)-(36)): the robust adaptive effort, the adaptation law
 with parameter projection, the gain condition, a command filter for the reference and its
-derivatives, and the filtered differences that stand in for measured accelerations.
+derivatives, and the filtered differences that stand in for measured accelerations. The
+stability arguments (the boundary layer's ultimate bound, the projection's property):
+docs/papers/nguyen2020.md.
 
 Both laws have the form (with e the tracking error, Y the regressor, â the estimates)
 
     τ = Y â - τ̂_e - c - k e - k_Δ sat(e/Δ)                 (eqs. (20), (32)),   â̇ = -P Yᵀ e,
 
-c the backstepping coupling term (e₁ in (20), none in (32)). With exact parameters a (Y a the
-model's feed-forward) and |τ_e - τ̂_e| ≤ F, V = ½ m e² + ½ ãᵀP⁻¹ã (ã = â - a) has
-V̇ = -k e² - k_Δ e sat(e/Δ) + e (τ_e - τ̂_e) (eqs. (22), (34)): outside the boundary layer
-|e| ≥ Δ it is ≤ -k e² - (k_Δ - F)|e| < 0 when k_Δ > F (the gain condition (22), (35)); inside
-it the switching term is linear, k_Δ e²/Δ, and V̇ < 0 wherever (k + k_Δ/Δ)|e| > F, so e is
-uniformly ultimately bounded by FΔ/(k Δ + k_Δ) rather than driven to zero (the boundary-layer
-trade-off, Slotine & Li 1991 §7.2; the paper's claim "V̇ ≤ -k e²" holds outside it).
+c the backstepping coupling term (e₁ in (20), none in (32)). Gain condition (22), (35): k_Δ > F ≥
+|τ_e - τ̂_e|; inside the layer |e| < Δ, e is uniformly ultimately bounded by FΔ/(k Δ + k_Δ).
 
 sat(s) = min(1, max(-1, s)) (Slotine & Li 1991 §7.2).
 
@@ -21,11 +18,7 @@ Projection (Ioannou & Sun 1996 §8.5, parameter projection as a robust modificat
 Kanellakopoulos & Kokotović 1995 App. E): the estimates are kept in a box around their initial (nominal) values,
 half-width ``relative`` |â(0)| + ``absolute`` per component (each in that component's SI unit).
 The adaptation is integrated by Euler over the control period and the result clipped to the
-box; with P diagonal the clip is the orthogonal projection in the P⁻¹-weighted norm, so for
-true parameters inside the box it never increases ãᵀP⁻¹ã (the property the proof of
-Ioannou & Sun's projection lemma uses) while bounding â whatever noise e and Y carry — a
-measurement noise correlated with Y otherwise makes the pure integrator drift (parameter drift,
-Ioannou & Sun §8.3). Projection, not σ-modification: it leaves V̇ unchanged inside the box.
+box (with P diagonal: the orthogonal projection in the P⁻¹-weighted norm).
 
 Command filter (Farrell, Polycarpou, Sharma & Dong 2009, "Command filtered backstepping", IEEE
 TAC 54(6) 1391-1395, §II): a second-order filter of natural frequency ω_n and damping ζ whose

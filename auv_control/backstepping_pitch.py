@@ -1,6 +1,7 @@
 """Adaptive backstepping sliding-mode pitch control of a hybrid underwater glider (Nguyen, Choi,
 Jin, Huang & Lee 2020, Adv. Technol. Innov. 5(3) 135-146, §3.1, eqs. (9)-(22)), with the buoyancy
-engine in the paper's "on and off mode" by phase.
+engine in the paper's "on and off mode" by phase. The Lyapunov argument and the naming of the
+paper's parameters: docs/papers/nguyen2020.md.
 
 Pitch dynamics (9)-(11), the pitch row of (2) in the vertical plane (v = p = r = 0, NED/FRD):
 
@@ -22,16 +23,12 @@ for i = 1…8 and a₂,₉ = m33, so that
     a₂ = [m z_g, -(m x_g + M_ẇ), m x_g + Z_q̇, Z_ẇ - X_u̇, m z_g, -M_|q|q, z_g W - z_b B,
           x_g W - x_b B, m33]                                                 (18)
 
-(with this f₂; the paper names its 7th and 8th parameters -(z_g W - z_b B) and x_g W - x_b B,
-the sign of the 7th following its own restoring term; the numbers come in this order from the
-vehicle's design). Then V̇₂ = -k₁e₁² + e₂(e₁ + τ_q + τ_eq - Y₂ a₂) + ã₂ᵀ P₂⁻¹ â̇₂ (19), and
+(the numbers come in this order from the vehicle's design), and
 
     τ_q = Y₂ â₂ - τ̂_eq - e₁ - k₂ e₂ - k_Δ sat(e₂/Δ)                           (20)
 
-with â̇₂ = -P₂ Y₂ᵀ e₂ (P₂ = I₉ by default) leave (22)
-V̇₂ = -k₁e₁² - k₂e₂² - k_Δ e₂ sat(e₂/Δ) + e₂(τ_eq - τ̂_eq) ≤ -k₁e₁² - k₂e₂² outside the layer
-|e₂| ≥ Δ when k_Δ > F_eq ≥ |τ_eq - τ̂_eq| (the gain condition, checked when the parameters are
-made; inside the layer the bound of ``auv_control.adaptive`` applies). m33 is taken constant
+with â̇₂ = -P₂ Y₂ᵀ e₂ (P₂ = I₉ by default); the gain condition (22) k_Δ > F_eq ≥ |τ_eq - τ̂_eq| is
+checked when the parameters are made. m33 is taken constant
 (the paper's (8) lets I_yy vary with u_m²; the estimate â₂,₉ absorbs it).
 
 Implementation (not in the paper): θ_d, θ̇_d, θ̈_d come from the guidance's desired pitch through

@@ -1,5 +1,6 @@
 """Vertical-plane sliding-mode depth control of Gao et al. 2012 §3.2 (after Healey &
-Lienard 1993 §III, the single-input multi-state design), with a dynamic boundary layer.
+Lienard 1993 §III, the single-input multi-state design), with a dynamic boundary layer. The
+Lyapunov argument and the boundary layer's trade-off: docs/papers/gao2012.md.
 
 Hydroplane, eq. (32): the stern plane follows its command through a first-order servo with
 amplitude and rate limits, |δ_s| ≤ δ_max, |δ̇_s| ≤ δ̇_max (the plant's actuator model; the
@@ -26,10 +27,9 @@ The nonlinear part, eq. (38), with the saturation in place of sgn (eq. (40)):
 
     û = (hᵀ b)⁻¹ [Ḋ_d - η sat(σ/φ)],   so   σ̇ = -η sat(σ/φ) + hᵀ Δf        (eq. (39)).
 
-Lyapunov, eqs. (43)-(44): V = ½σ², V̇ = σσ̇ = -η σ sat(σ/φ) + σ hᵀΔf ≤ -(η - |hᵀΔf|)|σ| < 0
-outside the layer when η > |hᵀΔf|: σ reaches the layer in finite time, and on σ = 0 the
-remaining three poles of A_c govern x̃. Far from the reference σ̇ = -η: η (m/s) is the rate
-at which the vehicle closes a depth error (its steady climb or dive rate).
+Eqs. (43)-(44): σ reaches the layer in finite time when η > |hᵀΔf|; on σ = 0 the remaining three
+poles of A_c govern x̃. Far from the reference σ̇ = -η: η (m/s) is the vehicle's steady climb or
+dive rate.
 
 Dynamic boundary layer, eqs. (45)-(48). φ(t) is the smallest thickness that satisfies
 
@@ -40,11 +40,9 @@ Dynamic boundary layer, eqs. (45)-(48). φ(t) is the smallest thickness that sat
 
 With δ_eq = -kᵀx + Ḋ_d/(hᵀb) and the switching part s(φ) = -η σ / (hᵀb φ), (46)-(47) ask
 s(φ) ∈ [lo - δ_eq, hi - δ_eq], lo/hi the intersection of the amplitude and rate windows;
-since |s| falls as 1/φ, the smallest such φ is φ = φ_lin |s(φ_lin)| / |bound| (eq. (48), the
-trade-off: a thicker layer keeps the controller out of saturation but weakens the reaching
-term and so shrinks the domain of guaranteed attraction). When δ_eq alone lies outside the
-window no φ can help: φ = φ_max (the switching part nearly off) and the step is counted as
-infeasible; the limiter then clips the command.
+since |s| falls as 1/φ, the smallest such φ is φ = φ_lin |s(φ_lin)| / |bound| (eq. (48)).
+When δ_eq alone lies outside the window no φ can help: φ = φ_max (the switching part nearly
+off) and the step is counted as infeasible; the limiter then clips the command.
 """
 
 from __future__ import annotations

@@ -1,71 +1,37 @@
 """Hybrid obstacle avoidance on top of a horizontal-plane tracking law (surge force τ_X, N, and
 yaw moment τ_N, N·m, of an underactuated two-thruster vehicle), after the underactuated-vehicle
-SMC tracking and obstacle-avoidance paper (§3.3, Figs 3-5, eqs (23)-(28)). It takes the tracking
-law's (τ_X, τ_N) and returns what goes to the saturation (22) and the thruster allocation.
-
-The paper's equations are lost from our copy; they are rebuilt here from its prose, in the
-spirit of the virtual-force / potential-field methods it draws on (a repulsion that grows
-linearly as the obstacle gets closer and more nearly ahead, steering away from it; cf. Khatib's
-potential field and Reynolds' obstacle-avoidance steering: lateral steering away from the
-obstacle's centre, linear in the urgency).
+SMC tracking and obstacle-avoidance paper (§3.3, Figs 3-5, eqs (23)-(28)), its equations rebuilt
+from its prose as a virtual-force steering law (the reconstruction and the paper's wording:
+docs/papers/underactuated-smc.md). It takes the tracking law's (τ_X, τ_N) and returns what goes to
+the saturation (22) and the thruster allocation.
 
 Geometry (NED, ψ the heading, (N, E) the vehicle, an obstacle centre (N_o, E_o), radius R_o,
-velocity (v_N, v_E), course χ_o = atan2(v_E, v_N); wrap to (−π, π]):
+velocity (v_N, v_E), course χ_o = atan2(v_E, v_N); angles wrapped to (−π, π]):
 
-* d = √((N_o−N)² + (E_o−E)²) − R_o − R_v: the clearance between the vehicle's hull circle
-  (radius R_v, ``vehicle_radius``) and the obstacle's surface ("the distance between the
-  corresponding point of the vehicle and the obstacle", Fig. 4) — a surface distance, so a big
-  obstacle is avoided as early as a small one.
-* θ = atan2(E_o−E, N_o−N), the line-of-sight (LOS) bearing; θ_r = θ₁ = wrap(θ − ψ) the
-  obstacle's bearing relative to the heading (+ to starboard) — Fig. 4's θ_r = θ − ψ.
-* θ₂ = wrap(χ_o − (θ + π)): the obstacle's course relative to the LOS from it back to the
-  vehicle (0: it comes straight at the vehicle; + : it heads to the vehicle's port side).
-* θ_m = θ₁ + θ₂ ∈ (−2π, 2π), the moving angle of Fig. 5. When θ₁ and θ₂ have the same sign,
-  the vehicle's heading ray and the obstacle's course ray meet ahead of both at the angle
-  π − |θ_m|: |θ_m| small — they meet head-on; near π/2..π — the obstacle crosses ahead;
-  |θ_m| ≥ π — the rays part, the obstacle has passed (Fig. 5(d)).
+* d = √((N_o−N)² + (E_o−E)²) − R_o − R_v, the clearance between the vehicle's hull circle (radius
+  R_v, ``vehicle_radius``) and the obstacle's surface (m);
+* θ = atan2(E_o−E, N_o−N), the line-of-sight bearing; θ_r = θ₁ = wrap(θ − ψ) (+ to starboard);
+* θ₂ = wrap(χ_o − (θ + π)), the obstacle's course relative to the LOS from it back to the vehicle;
+* θ_m = θ₁ + θ₂ ∈ (−2π, 2π), the moving angle of Fig. 5 (|θ_m| ≥ π: the obstacle has passed).
 
-Static obstacle (speed < ``moving_speed``), eqs (23)-(26):
+Static obstacle (speed < ``moving_speed``), eqs (23)-(26), for d < d_min and |θ_r| ≤ π/2:
+f = a (d_min − d) + b (π/2 − |θ_r|) (23), τ_X = τ_X,track (25), τ_N = τ_N,track − k4 f s with
+s = sgn θ_r (26), or a random side σ ∈ {−1, +1} from the seeded generator while |θ_r| <
+``symmetry_band``.
 
-* (23) virtual force f = a (d_min − d) + b (π/2 − |θ_r|), N, for d < d_min and |θ_r| ≤ π/2:
-  linear in the distance and in the bearing, strongest close and dead ahead.
-* (24) the geometry above: d and θ_r = θ − ψ.
-* (25) τ_X = τ_X,track: the surge law is kept ("the obstacle avoidance is mainly controlled
-  by the yaw moment", §5.2.1).
-* (26) τ_N = τ_N,track − k4 f s, with s = sgn θ_r: the moment turns the bow away from the
-  obstacle. When |θ_r| < ``symmetry_band`` (θ_r ≈ 0: "the vehicle is directly moving to the
-  obstacle and the target is in the obstacle behind") s is replaced by a random side
-  σ ∈ {−1, +1} drawn from the seeded generator (when an obstacle is first met dead ahead, see
-  the state machine) — the random moment that makes θ_r ≠ 0. Back to tracking when |θ_r| > 90°
-  or d ≥ d_min.
+Moving obstacle (speed ≥ ``moving_speed``) within d < d1_min, eqs (27)-(28), by θ_m:
+|θ_m| < π/2 turn (left when θ₂ < 0, right when θ₂ > 0, away from the obstacle's side when θ₂ = 0;
+the side kept for the encounter), π/2 ≤ |θ_m| < π stop and wait, |θ_m| ≥ π track;
+f_m = a (d1_min − d) + b (π/2 − |θ_m|) (27); turn: τ_X = τ_X,track, τ_N = ∓k5 f_m (− left, + right),
+plus the static moment of (26) if a static obstacle is also within d_min ahead (28); stop:
+τ_X = −c_b u (``brake_gain``; 0 is the paper's power off), τ_N = 0.
 
-Moving obstacle (speed ≥ ``moving_speed``) within d < d1_min, eqs (27)-(28), decided by θ_m:
-
-* |θ_m| < π/2 — risky (stopping would not help): turn. Left when θ_m < θ₁ (θ₂ < 0: the obstacle
-  heads to the vehicle's starboard side; the paper's Fig. 11 case), right when θ_m > θ₁ (θ₂ > 0);
-  θ₂ = 0 (straight at the vehicle): away from the obstacle's side (left when θ₁ ≥ 0).
-  The turning side is kept for the encounter.
-* π/2 ≤ |θ_m| < π — not so risky: stop and wait (Fig. 5(c)).
-* |θ_m| ≥ π — passed: tracking (Fig. 5(d)); also when d ≥ d1_min ("till a safe distance").
-* (27) virtual force f_m = a (d1_min − d) + b (π/2 − |θ_m|), N.
-* (28) turn: τ_X = τ_X,track, τ_N = ∓k5 f_m (− left, + right), the tracking yaw law (21) left
-  out ("the primary need is to avoid"), plus the static moment of (26) if a static obstacle is
-  also within d_min ahead (the two methods work simultaneously, Fig. 3); stop: τ_X = −c_b u
-  (brake and hold, ``brake_gain`` c_b; c_b = 0 is the paper's "shut down its power input"),
-  τ_N = 0.
-
-State machine (the mode of each step, one of ``AvoidanceMode``):
-
-* moving encounter: a moving obstacle is a threat while d < d1_min and |θ_m| < π. An encounter
-  starts with the nearest threat ahead of the beam (|θ₁| ≤ π/2, as the static rule's 90°: an
-  obstacle behind that moves away is no threat — our addition, the paper says nothing of it)
-  and lasts, wherever the obstacle then is, while that obstacle stays a threat; it remembers
-  the obstacle and the turning side chosen for it (forgotten when the encounter ends). While it
-  lasts the mode is LEFT/RIGHT or STOP by |θ_m|, re-evaluated every step.
-* otherwise STATIC while a static obstacle with d < d_min and |θ_r| ≤ π/2 exists (the nearest
-  is avoided); the random side is drawn the first time an obstacle is met dead ahead and kept
-  for it until another obstacle needs one.
-* otherwise TRACK: (τ_X, τ_N) pass through unchanged.
+State machine (``AvoidanceMode`` per step): a moving encounter starts with the nearest threat
+(d < d1_min, |θ_m| < π) ahead of the beam (|θ₁| ≤ π/2) and lasts while that obstacle stays a
+threat, remembering it and its turning side (LEFT/RIGHT or STOP, re-evaluated every step);
+otherwise STATIC while a static obstacle with d < d_min and |θ_r| ≤ π/2 exists (the nearest is
+avoided; its random side kept until another obstacle needs one); otherwise TRACK, (τ_X, τ_N)
+unchanged.
 """
 
 from __future__ import annotations

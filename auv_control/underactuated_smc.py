@@ -1,110 +1,39 @@
 """Sliding-mode trajectory tracking of an underactuated two-thruster vehicle in the horizontal plane:
-the tracking law of the "Maritime I" paper (underactuated SMC tracking with obstacle avoidance, §3,
-eqs. (4)-(22)), which revises Ashrafiuon, Muske, McNinch & Soltan 2008 ("Sliding-mode tracking control
-of surface vessels", IEEE TIE 55(11) 4004-4012) after Yu, Zhu & Xu 2012 ("Improved sliding mode
-controller for underactuated surface vessels"): desired body velocities built from the position
-errors so that their convergence implies that of the position, a boundary-layer sat() instead of
-sgn, and the thrust limits (22). The paper's equations were lost in its text; they are rebuilt here
-from its prose, the two sources' structure (a first-order surface in the surge velocity error; a
-surface for the unactuated sway through the yaw) and the model of its §2; the equation numbers are
-the paper's, placed where its prose puts them.
+the tracking law of the "Maritime I" paper (hybrid SMC tracking and obstacle avoidance, §3,
+eqs. (4)-(22)), which revises Ashrafiuon, Muske, McNinch & Soltan 2008 ("Sliding-mode tracking
+control of surface vessels", IEEE TIE 55(11) 4004-4012) after Yu, Zhu & Xu 2012 ("Improved sliding
+mode controller for underactuated surface vessels"). The equations are rebuilt from the paper's
+prose and its two sources; the reconstruction, the singular cases and the anti-windup rule are
+argued in docs/papers/underactuated-smc.md.
 
-Model (§2; Ashrafiuon 2008 eqs. (1)-(2)), NED: x north, y east, ψ clockwise, thrust τ_X, moment τ_N:
+Model (§2; Ashrafiuon 2008 eqs. (1)-(2)), NED: x north, y east, ψ clockwise, thrust τ_X (N),
+moment τ_N (N·m); the controller's own copy of the parameters (``SmcModel``: m̂, d̂) may be off:
 
-    ẋ = u cos ψ - v sin ψ ,   ẏ = u sin ψ + v cos ψ ,   ψ̇ = r
     m11 u̇ = m22 v r - d11 u - d11q |u| u + τ_X
     m22 v̇ = -m11 u r - d22 v - d22q |v| v
     m33 ṙ = (m11 - m22) u v - d33 r - d33q |r| r + τ_N
 
-The controller has its own copy of these parameters (``SmcModel``, m̂ and d̂ below), which may be off.
+Errors and desired velocities: x_e = x - x_d, y_e = y - y_d (3); w_x = ẋ_d - k x_e, w_y = ẏ_d - k y_e
+(6); u_d = w_x cos ψ + w_y sin ψ, v_d = -w_x sin ψ + w_y cos ψ (7), their derivatives (8); u_e = u - u_d,
+v_e = v - v_d (9). Desired heading (4): ψ_d = χ - β, χ = atan2(w_y, w_x) unwrapped (held below
+``min_speed``), β = atan(v/ū) with ū = u for u ≥ u_min (``min_surge``), (u² + u_min²)/(2 u_min)
+below; ψ_e = ψ - ψ_d wrapped to (-π, π] (5). ψ̈_d = c ṙ + R, c = (m11/m22) u ū/(ū² + v²), R a
+filtered difference (``rate_filter``).
 
-Tracking errors (3): x_e = x - x_d, y_e = y - y_d. Desired body velocities (6), Yu 2012: (u_d, v_d) is the
-body velocity that would make ẋ_e = -k x_e, ẏ_e = -k y_e,
+Surge (10)-(15):  S1 = u_e + λ ∫ u_e dt,
+    τ_X = m̂11 (u̇_d - λ u_e) - m̂22 v r + d̂11 u + d̂11q |u| u - K1 sat(S1/Φ1),   K1 ≥ F1 + m̂11 η1 .
+Yaw (16)-(21):  S2 = k1 ψ_e + k2 ∫ ψ_e dt + k3 ψ̇_e,
+    τ_N = m̂33 (R - (k1 ψ̇_e + k2 ψ_e)/k3)/(1 - c) - (m̂11 - m̂22) u v + d̂33 r + d̂33q |r| r - K2 sat(S2/Φ2),
+    K2 ≥ F2 + m̂33 η2 / (k3 (1 - c)) .
+Saturation (22): τ_X clipped to [τ_Xmin, τ_Xmax], τ_N to ±τ_Nmax. Anti-windup by conditional
+integration (Åström & Hägglund 2006 §3.5): an integral holds in a step whose made force falls short
+of its demand on the side its error pushes; otherwise it advances (forward Euler).
 
-    u_d cos ψ - v_d sin ψ = ẋ_d - k x_e =: w_x ,   u_d sin ψ + v_d cos ψ = ẏ_d - k y_e =: w_y     (6)
-    u_d = w_x cos ψ + w_y sin ψ ,   v_d = -w_x sin ψ + w_y cos ψ                                    (7)
-    u̇_d = ẇ_x cos ψ + ẇ_y sin ψ + r v_d ,   v̇_d = -ẇ_x sin ψ + ẇ_y cos ψ - r u_d ,
-    ẇ_x = ẍ_d - k ẋ_e ,   ẇ_y = ÿ_d - k ẏ_e                                                       (8)
-
-and with u_e = u - u_d, v_e = v - v_d (9) the position errors obey ẋ_e = -k x_e + u_e cos ψ - v_e sin ψ,
-ẏ_e = -k y_e + u_e sin ψ + v_e cos ψ: u_e, v_e → 0 gives x_e, y_e → 0 at the rate k.
-
-Desired heading (4) (the paper's "final yaw angle", after Ashrafiuon 2008): the heading at which the
-vehicle's velocity, drifting at the sideslip β, points along the velocity it is asked for,
-
-    ψ_d = χ - β ,   χ = atan2(w_y, w_x) ,   β = atan(v / u) ,                                     (4)
-
-with the reference velocity of the paper's prose replaced by w of (6) (equal to it once x_e = y_e = 0),
-because then ψ = ψ_d and u = u_d ≠ 0 give v = v_d: the heading surface below and the surge surface
-together drive both u_e and v_e to zero, as Yu's argument needs (with the bare reference velocity a
-lateral offset would never close). Singular cases (the paper's prose): ẋ_d = 0 needs no rule with
-atan2 (χ = ±π/2 by the sign of ẏ_d; the paper's atan(ẏ_d/ẋ_d) would also fold χ into (-π/2, π/2),
-wrong on half of a circle); |w| < ``min_speed`` (a zero reference velocity on the reference point: no
-direction at all) holds the last χ, or the present heading at the first step, with χ̇ = 0; u → 0
-takes β = atan(v/ū), ū = u for u ≥ u_min (``min_surge``) and (u² + u_min²)/(2 u_min) below: exactly
-(4) in motion, smooth (C¹), tending to the paper's ±π/2 by the sign of v as |v| ≫ u_min, and 0 at rest
-— the paper's jump to ±π/2 at u = 0 would throw the heading round for the first speck of sway when
-starting from rest (and a floor such as √(u² + u_min²) biases β, hence v_e and the position, in
-motion). χ is unwrapped (each step adds the wrapped change), so ψ_d is continuous through ±π; the
-error (5) is wrapped:
-
-    ψ_e = ψ - ψ_d  (wrapped to (-π, π]) ,   ψ̇_e = r - ψ̇_d                                         (5)
-    ψ̇_d = χ̇ - β̇ ,   χ̇ = (w_x ẇ_y - w_y ẇ_x)/|w|² ,   β̇ = (ū v̇ - v ū' u̇)/(ū² + v²) ,  ū' = dū/du,
-
-u̇, v̇ from the controller's model at the present state and τ_X.
-
-ψ̈_d. It holds the reference's third derivative (through χ̈) and the sideslip's second, and through
-v̈ ∋ -m11 u ṙ/m22 the yaw acceleration itself: ψ̈_d = c ṙ + R with
-
-    c = (m11/m22) u ū/(ū² + v²)   (|c| ≤ m11/m22 < 1 when m22 > m11, as on every slender hull)
-
-so (18) below solves for ṙ with the factor 1 - c ≥ 1 - m11/m22 > 0 — the sway/yaw structure of
-Ashrafiuon's second-order sway surface, whose control coefficient is the same m11 u/m22, without its
-division by u. R, the part free of ṙ, is the filtered difference D[ψ̇_d] - c D[r]
-(``auv_control.adaptive.FilteredDerivative`` on both, time constant ``rate_filter``): the ṙ inside the
-difference of ψ̇_d cancels within the one filter, so no command feeds back through it (differencing ψ̇_d
-alone would feed c ṙ of the last step back into τ_N: a loop of gain c, 0.8 here, that rings).
-
-Surge (10)-(15), a first-order surface in the surge velocity error, integral form (Ashrafiuon 2008;
-Yu 2012), so that a constant force (the paper's 20 N) leaves no steady u_e:
-
-    S1 = u_e + λ ∫ u_e dt                                                                          (10)
-    Ṡ1 = u̇ - u̇_d + λ u_e                                                                           (11)
-    τ_Xeq = m̂11 (u̇_d - λ u_e) - m̂22 v r + d̂11 u + d̂11q |u| u                                       (12)
-    τ_Xr = -K1 sat(S1/Φ1)                                                                          (13)
-    K1 ≥ F1 + m̂11 η1   (F1 ≥ |model error + disturbance| in the surge equation, N)                 (14)
-    τ_X = τ_Xeq + τ_Xr                                                                             (15)
-
-Sway/yaw (16)-(21), a proportional-integral-derivative surface in the heading error, the heading (4)
-carrying the sway through β:
-
-    S2 = k1 ψ_e + k2 ∫ ψ_e dt + k3 ψ̇_e                                                              (16)
-    Ṡ2 = k1 ψ̇_e + k2 ψ_e + k3 ((1 - c) ṙ - R)                                                       (17)
-    τ_Neq = m̂33 (R - (k1 ψ̇_e + k2 ψ_e)/k3)/(1 - c) - (m̂11 - m̂22) u v + d̂33 r + d̂33q |r| r        (18)
-    τ_Nr = -K2 sat(S2/Φ2)                                                                          (19)
-    K2 ≥ F2 + m̂33 η2 / (k3 (1 - c))   (F2 ≥ |model error| of the yaw equation and of (18), N·m)   (20)
-    τ_N = τ_Neq + τ_Nr                                                                             (21)
-
-On S2 = 0 the heading error obeys k3 ψ̈_e + k1 ψ̇_e + k2 ψ_e = 0 (for ∫ψ_e: Hurwitz for k1, k2, k3 > 0;
-the paper's k1 = k2 = k3 = 0.5: ω_n = 1 rad/s, ζ = 0.5). Outside the layers the surfaces are reached,
-S Ṡ ≤ -η |S| under (14), (20); inside them the command is linear in S, and S settles within the layer
-instead of switching (Slotine & Li 1991 §7.2; the paper's sat against the chattering of sgn). The model
-error of β̇ in ψ̇_d is amplified by 1/(1 - c) in (18), which is what K2 must cover.
-
-Saturation (22): τ_X clipped to [τ_Xmin, τ_Xmax] (the paper's τ_Xmax = 200 N) and τ_N to ±τ_Nmax
-(100 N·m). Anti-windup, conditional integration (Åström & Hägglund 2006 §3.5): an integral is held in a step
-in which the force actually made — after (22), after whatever a layer between ``forces`` and
-``allocate`` did, and after the thrusters' limits — falls short of its demand on the side to which
-its error pushes it; otherwise it advances (forward Euler). The integration therefore happens in
-``allocate``, with the made forces. (Holding the integrals outside the layers as well, another
-common rule, left S2 stuck just outside its layer whenever the model error of (18) exceeded K2, and
-with it a steady heading error the integral was there to remove.)
-
-``UnderactuatedSmc.forces`` gives (τ_X, τ_N, saturated) after (22); ``allocate`` hands a pair to the
-thrusters (``auv_control.yaw_allocation.DifferentialThrust.thrusts``, whose yaw-priority split gives
-up the surge the thrusters' limits cannot make) and advances the integrals; ``law`` is allocate(forces).
-An obstacle-avoidance layer calls ``forces``, modifies the pair (the paper's (25)-(28)) and calls
-``allocate``.
+Invariant: 1 - c ≥ 1 - m11/m22 > 0 when m22 > m11. ``UnderactuatedSmc.forces`` gives
+(τ_X, τ_N, saturated) after (22); ``allocate`` hands a pair to the thrusters
+(``auv_control.yaw_allocation.DifferentialThrust.thrusts``, yaw priority) and advances the
+integrals with the forces made; ``law`` is allocate(forces). An obstacle-avoidance layer calls
+``forces``, modifies the pair (the paper's (25)-(28)) and calls ``allocate``.
 """
 
 from __future__ import annotations

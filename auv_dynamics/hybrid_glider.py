@@ -1,129 +1,31 @@
 """The hybrid underwater glider (HUG) of Nguyen, Choi, Jin, Huang & Lee 2020 ("Robust adaptive depth
 control of hybrid underwater glider in vertical plane", Adv. Technol. Innov. 5(3), 135-146): a
 torpedo-shaped glider with a buoyancy engine, a moving mass and a stern propeller, modelled in the
-vertical plane (surge, heave, pitch; the heading is north and stays so).
+vertical plane (surge, heave, pitch; the heading is north and stays so). The equations rebuilt
+from Nguyen's prose and regressors, Prestero 2001 and Fossen 2021, the lift terms, and every
+number and how it was resolved against the paper: docs/models/hybrid-glider.md.
 
-The vehicle (Nguyen §2, §4). Table 1 prints m = 70 kg, I_yy = 1.29 kg·m², a moving mass m_m = 1.5 kg,
-W - B = ±0.7 kg and eight REMUS coefficients taken from Prestero 2001 ("Verification of a
-six-degree of freedom simulation model for the REMUS autonomous underwater vehicle", MIT/WHOI MS
-thesis; Nguyen's ref. [15], "the same hull dimension as the developed HUG"): X_u̇ = -0.93 kg,
-Z_ẇ = -35.5 kg, Z_q̇ = -1.93 kg·m/rad, M_ẇ = -1.93 kg·m, M_q̇ = -4.88 kg·m²/rad,
-X_|u|u = -3.9 kg/m (Prestero's is -1.62; Table 1's kept), Z_|w|w = -131 kg/m, M_|q|q = -188 kg·m²/rad².
-The paper's equations were lost in the text we have; they are rebuilt below from its prose, its
-regressor vectors (18), (29) and Prestero's and Fossen's equations (Fossen 2021, Handbook of
-Marine Craft Hydrodynamics and Motion Control, 2nd ed.), which (2) expands.
+Equations of motion, Nguyen eq. (1), body FRD / NED:
 
-Equations of motion, Nguyen eq. (1): η̇ = J(η) ν and
-
-    M ν̇ + C(ν) ν + D(ν) ν + g(η) = τ + g₀ + Jᵀ τ_e ,   ν = [u w q],  η = [N D θ] ,
+    η̇ = J(η) ν ,   M ν̇ + C(ν) ν + D(ν) ν + g(η) = τ + g₀ + Jᵀ τ_e ,   ν = [u w q],  η = [N D θ] ,
 
 M = M_RB + M_A, g(η) the restoring forces of the neutral vehicle, g₀ the buoyancy engine's ballast
-force, τ = [τ_u 0 τ_q] the propeller's thrust and the moving mass's moment, τ_e the environment's
-load (here τ_ext, the 6-DOF body load [X Y Z K M N] of the waves and a prescribed disturbance, of
-which X, Z and M act). Written out (Nguyen eq. (2); Prestero 2001 ch. 3 with v = p = r = 0 and
-y_g = 0; Fossen 2021 eq. (3.44) for M_RB, §3.3 for C_RB, eq. (4.6) for g(η)), the CG at (x_g, z_g):
+force, τ = [τ_u 0 τ_q] the propeller's thrust and the moving mass's moment, τ_e the 6-DOF body load
+[X Y Z K M N] of the waves and a prescribed disturbance (X, Z and M act). The rows are Nguyen
+eq. (2) (Prestero 2001 ch. 3 with v = p = r = 0, y_g = 0; Fossen 2021 eq. (3.44), §3.3, eq. (4.6)),
+with the CG at (x_g, z_g) and Ṅ = u cos θ + w sin θ, Ḋ = -u sin θ + w cos θ, θ̇ = q (Fossen eq. (2.18)).
 
-    (m - X_u̇) u̇ + m z_g q̇ = -(m - Z_ẇ) w q + (m x_g + Z_q̇) q² + X_|u|u |u| u + (B - W) sin θ + τ_u + τ_eu
-    (m - Z_ẇ) ẇ - (m x_g + Z_q̇) q̇ = (m + Z_uq) u q + m z_g q² + Z_uw u w + Z_|w|w |w| w + (W - B) cos θ + τ_ew
-    m z_g u̇ - (m x_g + M_ẇ) ẇ + (I_yy - M_q̇) q̇ = (M_uq - m x_g) u q - m z_g w q + M_uw u w + M_|q|q |q| q
-                                                   - (z_g W - z_b B) sin θ - (x_g W - x_b B) cos θ + τ_eq
+* Buoyancy engine, Nguyen (3)-(4): B = B₀ + τ_w, τ_w = π R_c² u_b ρ g, and the centre of buoyancy
+  moving with the piston, x_b B = x_b0 B₀ + τ_w (X_p + u_b/2); u_b the piston travel (m, + forward).
+* Moving mass, Nguyen (5)-(8): x_g = x_g0 + m_m u_m/m, the moment τ_q = k_m u_m cos θ with
+  k_m = -m_m g (N·m/m; mass forward, nose down), I_yy = I_ny + m_m u_m²; u_m the position (m, + forward).
+* Currents: every hydrodynamic term acts on ν_r = ν - ν_c, ν_c = R(θ)ᵀ [v_N, v_D] (the current's
+  east part is ignored); ν̇ = ν̇_r - ω × ν_c (Fossen 2021 eq. (10.28)).
 
-    Ṅ = u cos θ + w sin θ ,   Ḋ = -u sin θ + w cos θ ,   θ̇ = q      (J(η), Fossen eq. (2.18) at φ = ψ = 0).
-
-The added-mass Coriolis terms are Fossen's C_A(ν)ν for this M_A (ch. 6): X_wq = Z_ẇ and X_qq = Z_q̇ in
-surge; in heave and pitch they are part of Prestero's combined coefficients, Z_uq ∋ Z_uqa = -X_u̇,
-M_uq ∋ M_uqa = -Z_q̇ and the Munk moment M_uw ∋ M_uwa = -(Z_ẇ - X_u̇) = 34.57 kg (Table 1's added
-masses are Prestero's, so the two agree). With W = B and x_g = x_b = z_b = 0 the pitch row is
-Nguyen's (9)-(11) and the surge row his (23)-(25).
-
-Lift (Table 1 has none). Prestero's combined coefficients are Z_uw = Z_uwl + Z_uwf = -28.6 kg/m,
-Z_uq = Z_uqa + Z_uqf = -5.22 kg/rad, M_uw = M_uwa + M_uwl + M_uwf = 24.0 kg and M_uq = M_uqa + M_uqf =
--2.00 kg·m/rad: added mass, body lift (l) and the stern planes' lift (f). The planes at zero
-deflection see the local incidence (w - x_f q)/u, so their share is fixed by his plane derivatives
-Z_uuδs = -K_R = -9.64 kg/m/rad and M_uuδs = K_R x_f = -6.15 kg/rad (x_f = -0.638 m):
-Z_uwf = -K_R, Z_uqf = M_uwf = K_R x_f = -6.15, M_uqf = -K_R x_f² = -3.92 (check: -X_u̇ + K_R x_f =
--5.22, -Z_q̇ - K_R x_f² = -1.99, Prestero's totals). With REMUS's planes and REMUS's metacentric
-height z_g = 19.6 mm this 70 kg hull glides open loop, barely damped (the ±30° glides' pitch mode
--0.032 ± 0.99i / -0.027 ± 0.99i s⁻¹, ζ = 0.03), but it cannot cruise: level at 1 m/s the
-Munk-dominated M_uw, whose moment grows with u² while the metacentric one does not, makes it
-diverge (+0.19 ± 0.52i s⁻¹). The cruise is stable only with more than 1.93 K_R of tail, and at 2 K_R
-barely (-0.014 ± 0.65i s⁻¹). The HUG is given a horizontal tail of 4 K_R (four times the lift of
-REMUS's plane pair, at the same station), which damps that mode to -0.46 ± 0.72i s⁻¹ (ζ = 0.54),
-i.e. 3 K_R added to Prestero's totals:
-
-    Z_uw = -28.6 - 3·9.64 = -57.52 kg/m ,        Z_uq = -5.22 - 3·6.15 = -23.67 kg/rad ,
-    M_uw = 24.0 - 3·6.15 = 5.55 kg ,             M_uq = -2.00 - 3·6.15²/9.64 = -13.77 kg·m/rad .
-
-Prestero's M_|w|w = 3.18 kg and Z_|q|q = -0.632 kg·m/rad² are left out, as in Nguyen's (2) (at the
-glide's w = 0.05 m/s, M_|w|w w² = 0.008 N·m), so that his regressors are exact for this model.
-
-The buoyancy engine, Nguyen (3)-(4). A piston of travel u_b (m, + forward: more displaced volume)
-in a cylinder of radius R_c that opens to the sea ahead of it. The water in the cylinder is sea,
-not vehicle: W is constant and
-
-    B = B₀ + τ_w ,   τ_w = π R_c² u_b ρ g                                                       (3)
-    x_b = (x_b0 V_nb + π R_c² u_b (X_p + u_b/2)) / (V_nb + π R_c² u_b)                          (4)
-
-(V_nb = B₀/(ρg) the neutral volume, X_p the piston face at u_b = 0: the slice between X_p and
-X_p + u_b turns from water to vehicle; x_b0 = 0 gives the paper's form), so that
-x_b B = x_b0 B₀ + τ_w (X_p + u_b/2): the engine in the nose lifts the bow as it makes the hull light
-and drops it as it makes it heavy.
-R_c = 0.05 m and X_p = 0.45 m are ours; the stroke ±0.087 m is Table 1's ±0.7 kg (±6.87 N).
-
-The moving mass, Nguyen (5)-(8). Its position u_m (m, + forward) moves the CG (5),
-x_g = (m_stat x_stat + m_m u_m)/m = x_g0 + m_m u_m/m exactly when the vehicle trims level at
-u_m = 0 (m_stat x_stat = m x_g0; (6) is x_g0 = 0). In g(η) that is the moment
-
-    τ_q = -m_m g u_m cos θ = k_m u_m cos θ ,   k_m = -m_m g = -133.32 N·m/m                    (7)
-
-(mass forward, nose down; (7) prints its θ = 0 value in W x_g), and M_RB and C_RB carry m x_g. The
-inertia (8) is I_yy = I_ny + m_m u_m², the parallel-axis term of a point mass moved by u_m from where
-I_ny was taken (≤ 0.31 kg·m² at ±0.15 m): it grows whichever way the mass moves, so the printed
-sgn(u_m), which would shrink it for an aft mass, is dropped; the CG moves by ≤ 29 mm. Left out, as the
-paper does: the mass's own motion in the hull (its momentum m_m u̇_m, ≤ 0.68 N·s at ≤ 0.05 m/s, 2 % of
-the hull's 35.9 N·s in the glide, and the reaction m_m ü_m).
-
-Resolutions of the paper's numbers:
-
-* I_yy: Table 1's 1.29 kg·m² puts the radius of gyration at 0.136 m, a tenth of the 1.33 m hull: no
-  70 kg body of that length has it (a uniform cylinder has 10.6 kg·m²). We take REMUS's mass
-  distribution, k_y = √(3.45/30.48) = 0.336 m (Prestero): I_ny = 70 × 3.45/30.48 = 7.923 kg·m²
-  (I_xx likewise 0.4065), so m33 = I_ny - M_q̇ = 12.80 kg·m² against the paper's 6.17.
-* The hull: 70 kg neutral displaces ∇ = 0.0683 m³, 2.2 times REMUS's 30.5 kg; at REMUS's length
-  1.33 m that is an equivalent cylinder 0.256 m across (REMUS 0.191 m), which the waves see. The
-  coefficients stay REMUS's, as the paper uses them.
-* W - B = ±0.7 kg exceeds Fig. 8(a)'s ±2 N of the simulated net buoyancy: ±0.7 kg is the engine's
-  full stroke (its hard limit), ±2 N the glide setting between which the paper's "on and off"
-  engine is switched (``glide_net_buoyancy``: u_b = ∓0.0253 m); the vehicle is neutral at u_b = 0.
-* m_m: Table 1's 1.5 kg and Fig. 8(b)'s ±20 N·m of mass moment cannot both hold: 1.5 kg needs
-  20/14.7 = 1.36 m of travel for it, more than the 1.33 m hull, and on a ball screw's ±0.15 m it gives
-  ±2.21 N·m, too little for §4's 2 N·m pitch disturbance (a sine): trimmed at -30° (with a 5 mm
-  metacentric height) the 1.5 kg mass had 0.82 N·m between its trim and its forward limit, and in the
-  §4 mission (``nguyen2020_dive_cruise_ascend``, seed 1) it left 16.2° and 15.5° RMS of pitch error
-  in the dive and the ascent after their first 300 s, on its limits 41 % of the time (1.3° and 1.1°
-  with the numbers below, |u_m| ≤ 0.058 m). We keep Fig. 8's moment and ±0.15 m of travel:
-  m_m = 20/(9.81 × 0.15) = 13.59 kg (±20.0 N·m at θ = 0), 19 % of the 70 kg vehicle, as a glider's
-  moving mass is its battery pack (Slocum's ≈ 9 kg of 52 kg, 17 %); and REMUS's metacentric height
-  z_g = 19.6 mm (Prestero). The ±30° glides trim at u_m = +0.0529 / -0.0525 m (35 % of the travel,
-  11.2 N·m left towards the nearer limit): at -30° the metacentric moment -z_g W sin θ (6.73 N·m)
-  and M_uw u w (0.14 N·m), nose up, are met by the mass (6.11 N·m) and the engine in the nose
-  (0.76 N·m), nose down. Level cruise at 1 m/s needs 3.9 N of the propeller's 20 N.
-
-Open loop with these numbers (the linearisation in [u w q θ], actuators held) the ±30° glides are
-stable, u = 0.506 m/s, w = ±0.049 m/s, α = ±5.5°, the path at ±35.5° (eigenvalues -0.056 surge, -0.42
-and -0.29 ± 1.04i s⁻¹ at -30°, -0.28 ± 1.04i at +30°: ζ = 0.26-0.27, a 6 s pitch period), and so is
-level cruise at 1 m/s (-0.78, -0.11 surge, -0.46 ± 0.72i s⁻¹).
-
-Currents. Every hydrodynamic term acts on the velocity relative to the water, ν_r = ν - ν_c with
-ν_c = R(θ)ᵀ [v_N, v_D] (the current's east part would push the hull out of its plane: ignored). For a
-current constant and irrotational in NED the rigid-body terms above read the same in ν and in ν_r
-(they enter as u̇ + w q and ẇ - u q), so M ν̇_r = f(ν_r, η) and ν̇ = ν̇_r - ω × ν_c:
-u̇ = u̇_r - q w_c, ẇ = ẇ_r + q u_c (Fossen 2021 eq. (10.28), as ``nps_auv2`` and ``planar_twin_thruster``).
-
-The state is x = [u w q N D θ] (absolute ν, NED north and down, pitch); its 6-DOF view has v, p, r, E,
-φ and ψ zero. Actuators: the buoyancy engine's piston travel (m), the moving mass's position (m),
-the propeller's thrust (N, on the centre line). Controllers get ``glider_design``: m11, m33, the
-moment and net buoyancy per metre, and Nguyen's parameter vectors a₂ (18) and a₃ (29).
+Units SI. State x = [u w q N D θ] (absolute ν, NED north and down, pitch); its 6-DOF view has v, p,
+r, E, φ and ψ zero. Actuators: the buoyancy engine's piston travel (m), the moving mass's position
+(m), the propeller's thrust (N, on the centre line). Controllers get ``glider_design``: m11, m33,
+the moment and net buoyancy per metre, and Nguyen's parameter vectors a₂ (18) and a₃ (29).
 """
 
 from __future__ import annotations

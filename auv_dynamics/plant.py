@@ -6,14 +6,11 @@ the actuator servos, the current and the sea. ``advance(command, steps)`` holds 
 (zero-order hold) over ``steps`` integration steps of ``dt``. Per step the state is
 integrated by classical RK4 with the actuator positions held, then the servos move towards
 the command. The current is held over the call and then advances (its Gauss-Markov time
-constant is minutes). The waves are not that slow: the water's velocity at the hull (current
-plus the waves' particle velocity) and the wave load τ_w (``auv_dynamics.wave_loads``) are
-evaluated once per step at its midpoint, t + h/2 and the state x + (h/2) ẋ predicted with
-the last step's final slope, and held over the four stages. That makes the forcing
-second-order accurate (the midpoint rule) for the cost of one evaluation per step; holding
-it at the start of the step, a first-order rule, left a secular error that walked a drifting
-hull up and back through the water (0.04 m/s after 10 min at dt = 0.01 s; evaluating it at
-every RK4 stage agrees with the midpoint to 1e-4 m/s). A model with a compiled kernel
+constant is minutes). The water's velocity at the hull (current plus the waves' particle
+velocity) and the wave load τ_w (``auv_dynamics.wave_loads``) are evaluated once per step at its
+midpoint, t + h/2 and the state x + (h/2) ẋ predicted with the last step's final slope, and held
+over the four stages: second-order accurate forcing (the midpoint rule) for one evaluation per
+step (why not the step's start: docs/models/water-and-waves.md). A model with a compiled kernel
 (``auv_dynamics.dynamics.Kernel``, the NPS AUV II) runs the whole of ``advance`` in one
 compiled call; the others run the same scheme here in Python, with the environment from the
 same compiled kernel (``auv_dynamics.environment``). No rclpy here: the plant node and the
@@ -21,11 +18,9 @@ headless runner drive the same object.
 
 In waves the initial velocity is taken through the wave motion: the hull starts moving with
 the water particles around it (plus the scenario's velocity), as a vehicle that has been in
-that sea does, instead of being released against the orbital velocity (an impulse that would
-leave it oscillating and offset for minutes). A hull more than 5 % out of the water
-(``BROACH_WETTED``) has broken the surface, where its submerged model no longer holds (wave
-making, the loss of buoyancy and of the fins' lift): ``advance`` raises ``BroachError`` at the
-first step that finds it so, before integrating on.
+that sea does. A hull more than 5 % out of the water (``BROACH_WETTED``) has broken the surface,
+where its submerged model no longer holds: ``advance`` raises ``BroachError`` at the first step
+that finds it so, before integrating on.
 """
 
 from __future__ import annotations

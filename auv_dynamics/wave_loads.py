@@ -1,47 +1,33 @@
 """What the waves do to a slender submerged hull: the water's motion the manoeuvring model
-sees, and the wave loads that agree with it.
+sees, and the wave loads that agree with it. Why these loads, and what they do to a drifting
+and a moving hull: docs/models/water-and-waves.md.
 
-Relative velocity. A vehicle's hydrodynamic model is written in the velocity relative to the
-water, ν_r = ν - ν_c (Fossen 2012, "How to incorporate wind, waves and ocean currents in the
-marine craft equations of motion", IFAC MCMC, eq. (26)). In waves the water moves too: the
-particle velocity of ``auv_dynamics.waves`` at the hull's centre joins the current, so every
-quasi-steady term (damping, lift, cross-flow drag, the propeller's inflow) acts on the motion
-*through the water*, and a hull that moves with the particles feels none of them.
+Relative velocity. Every quasi-steady hydrodynamic term (damping, lift, cross-flow drag, the
+propeller's inflow) acts on ν_r = ν - ν_w (Fossen 2012, "How to incorporate wind, waves and ocean
+currents in the marine craft equations of motion", IFAC MCMC, eq. (26)), where the water velocity
+ν_w is the current plus the particle velocity of ``auv_dynamics.waves`` at the hull's centre.
 
-Loads. Fossen 2012 eq. (32) keeps the rigid-body kinetics in ν and the hydrodynamic ones in
-ν_r; its Theorem 2 (eq. (34)) folds the rigid body into ν_r for a constant current. For a
-water velocity v_w that changes along the hull's path the same algebra gives
-M ν̇ = f(ν_r) + τ_w - M [ω × v_w; 0] — the current's form, which the model has — with
+Loads, body FRD, SI: M ν̇ = f(ν_r) + τ_w - M [ω × v_w; 0] (Fossen 2012 eqs. (32), (34), for a
+water velocity v_w that changes along the hull's path), with
 
     τ_w = τ_FK + M_A [a_w; 0; 0; 0]
 
-* τ_FK, the Froude-Krylov load of the undisturbed pressure field (-∇p/ρ = Du/Dt + g, Euler;
-  Faltinsen 1990 ch. 3): the force ρ∇ Du/Dt with the *material* acceleration
-  Du/Dt = ∂u/∂t + (u·∇)u at the centre, the hull being short against the waves that reach
-  its depth (kL < 0.25 for the sea-state-5 peak); the moments from strips of area A = ∇/L at
-  5 Gauss-Legendre stations (M = -Σ x dZ, N = Σ x dY), where the field's gradient along the
-  hull acts;
-* M_A [...] the diffraction (added-mass) part: the vehicle's own added-mass matrix times the
-  water's acceleration *along the hull's path*, a_w = ∂u/∂t + (ṗ·∇)u in body axes, the
-  derivative at the encounter frequency (the force (ρ∇ + m_a) U̇ on a body in an accelerating
-  flow, G. I. Taylor 1928). A Morison C_a would disagree with the hull's own added mass: the
-  heave added mass of the NPS AUV II is 3.4 times its displaced mass, not 1.
+* τ_FK, the Froude-Krylov load of the undisturbed pressure field (Faltinsen 1990 ch. 3): the force
+  ρ∇ Du/Dt with the material acceleration Du/Dt = ∂u/∂t + (u·∇)u at the centre; the moments from
+  strips of area A = ∇/L at 5 Gauss-Legendre stations (M = -Σ x dZ, N = Σ x dY);
+* M_A [...], the vehicle's own added-mass matrix times the water's acceleration along the hull's
+  path, a_w = ∂u/∂t + (ṗ·∇)u in body axes (G. I. Taylor 1928's (ρ∇ + m_a) U̇).
 
-With these a neutrally buoyant hull moving with the water is an exact solution of the
-translational equations, (m + M_A)(ν̇ - a_w) = -m (ν_r·∇)u: its mean motion is the particles'
-own, the Stokes drift. What remains are true second-order effects (its pitch on the
-metacentric height, the gradient along its length).
+Invariant: a neutrally buoyant hull moving with the water is an exact solution of the
+translational equations; its mean motion is the particles' own, the Stokes drift.
 
-Free surface. The elevation ζ is evaluated at every station. A station's wetted fraction is
-that of a circular section of the hull's area centred δ = d + ζ below the local surface,
-f = (π/2 + asin(x) + x√(1 - x²))/π, x = δ/R clipped to [-1, 1]. Every load is scaled by the
-wetted length, so no wave kinematics act above the surface, and the buoyancy of a strip's dry
-part, ρ g A (1 - f) per unit length, is lost (a downward load on the hull). Below the
-still-water level the kinematics are linear theory's; inside a crest, above z = 0, they are
-held at their z = 0 values (constant or "vertical" extrapolation; Wheeler 1970 stretching and
-linear extrapolation are the alternatives DNV-RP-C205 lists). The hull's wetted fraction is
-reported: the plant stops a run when more than 5 % of the hull is out of the water
-(``auv_dynamics.plant``): a broached vehicle is outside what its submerged model describes.
+Free surface. The elevation ζ is evaluated at every station. A station's wetted fraction is that
+of a circular section of the hull's area centred δ = d + ζ below the local surface,
+f = (π/2 + asin(x) + x√(1 - x²))/π, x = δ/R clipped to [-1, 1]. Every load is scaled by the wetted
+length, and the buoyancy of a strip's dry part, ρ g A (1 - f) per unit length, is lost. Above
+z = 0, inside a crest, the kinematics are held at their z = 0 values (constant extrapolation;
+DNV-RP-C205). The hull's wetted fraction is reported: the plant stops a run when more than 5 % of
+the hull is out of the water (``auv_dynamics.plant``).
 
 Evaluation. The loads are a compiled kernel (``auv_dynamics.jit``), evaluated once per
 integration step: the phases and decays of every component at every station (the middle one is

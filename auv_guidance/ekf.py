@@ -1,79 +1,36 @@
-"""Extended Kalman filter navigator: IMU strapdown aided by DVL, AHRS heading, depth and position fixes.
+"""Extended Kalman filter navigator: IMU strapdown aided by DVL, AHRS heading, depth and
+position fixes.
 
-A direct (total-state), discrete-time EKF (Fossen 2021, ch. 13: the discrete-time extended
-Kalman filter; ch. 14: aided inertial navigation, the IMU as the process model): the IMU drives
-the prediction once per IMU sample, the other sensors correct it when they report. State (12)
+A direct (total-state), discrete-time EKF with the IMU as its process model (Fossen 2021 ch. 13-14):
+the IMU drives the prediction once per IMU sample, the other sensors correct it when they report.
+The Jacobians, the process-noise terms and the initialisation are derived in docs/navigation.md.
+State (12), NED / body FRD, SI and radians:
 
     x = [N, E, D, u, v, w, ψ, b_g, b_ψ, s, B, C]
 
-p = (N, E, D) position NED, ν = (u, v, w) body velocity over ground (FRD), ψ heading, b_g the
-bias of the heading-rate gyro (random walk), b_ψ the bias of the AHRS heading (first-order
-Gauss–Markov, time constant τ_ψ, steady σ_ψb; τ = ∞: a random constant; e.g. compass deviation
-or a FOG's north-seeking error), s the DVL scale-factor error (random constant; the DVL
-measures (1+s)ν), B and C the amplitudes of a magnetic compass's one-cycle deviation
-δψ = B sin ψ + C cos ψ (random constants; Bowditch 2019 §6, the vehicle's residual hard iron:
-a heading-dependent error, which — unlike b_ψ — does not cancel when a lawnmower leg is flown
-back). Roll φ and pitch θ are not states: the AHRS's gravity-referenced values of the
-latest IMU reading are taken as inputs.
+position p, body velocity over ground ν, heading ψ, the heading-rate gyro's bias b_g (random walk),
+the AHRS heading bias b_ψ (first-order Gauss–Markov, time constant τ_ψ), the DVL scale-factor error
+s (the DVL measures (1+s)ν), and B, C the amplitudes of a magnetic compass's one-cycle deviation
+δψ = B sin ψ + C cos ψ (Bowditch 2019 §6). Roll φ and pitch θ are inputs: the AHRS's values of the
+latest IMU reading.
 
-Prediction over one IMU interval T with the reading (φ, θ, ψ_m), ω = (p, q, r), f:
+Prediction over one IMU interval T (F = I + A T, P⁻ = F P Fᵀ + Q):
+ν̇ = f + Rᵀ(Θ) gⁿ − ω_c × ν, ω_c = (p, q, r − b_g) (Euler step); ṗ = R(Θ) ν (Fossen eq. (2.18),
+trapezoidal); ψ̇ = (q sin φ + (r − b_g) cos φ)/cos θ (Fossen eq. (2.41), singular at θ = ±90°);
+b_ψ ← e^{−T/τ} b_ψ, the other biases constant.
 
-* ν̇ = f + Rᵀ(Θ) gⁿ − ω_c × ν, gⁿ = (0, 0, g), ω_c = (p, q, r − b_g) — the strapdown
-  equation in the body frame, the inverse of the IMU model f = ν̇ + ω×ν − Rᵀgⁿ
-  (``auv_dynamics.sensors``); Euler step with the reading of the interval's end;
-* ṗ = R(Θ) ν, Fossen eq. (2.18), by the trapezoidal rule between the start and end attitude;
-* ψ̇ = (q sin φ + (r − b_g) cos φ)/cos θ, the ψ row of the Euler-rate matrix T(Θ), Fossen
-  eq. (2.41) (the numbering ``auv_dynamics.kinematics`` uses; singular at θ = ±90°);
-* b_g ← b_g, b_ψ ← e^{−T/τ} b_ψ, s ← s, B ← B, C ← C.
+Measurements, sequentially, one corrector per sensor: heading h = ψ + b_ψ + B sin ψ + C cos ψ
+(innovation wrapped to (−π, π]); DVL with bottom lock h = (1+s)ν (a ping without lock is skipped);
+depth h = D from z = (p − p_atm)/(ρ g); USBL / GPS fixes of the position at t − L, to first order
+h = p − L R(Θ) ν. Each is gated on its normalised innovation squared d² = yᵀ S⁻¹ y against the χ²
+quantile at ``gate_probability`` (Bar-Shalom, Li & Kirubarajan 2001 §5.4.2): a reading over the
+gate is rejected and counted. Covariance update in Joseph's form P⁺ = (I − KH) P (I − KH)ᵀ + K R Kᵀ,
+P symmetrised once per step.
 
-The transition matrix is the first-order (Euler) discretisation F = I + A T of the Jacobian
-A = ∂ẋ/∂x (Fossen 2021 ch. 13; b_ψ's e^{−T/τ} exact): ∂ṗ/∂ν = R (mean of the interval's two),
-∂ṗ/∂ψ = e₃ × Rν (∂R/∂ψ = S(e₃) R), ∂ν̇/∂ν = −S(ω_c), ∂ν̇/∂b_g = (−v, u, 0), ∂ψ̇/∂b_g =
-−cos φ / cos θ. ∂ν̇/∂ψ = 0: Rᵀgⁿ = g (−sθ, cθ sφ, cθ cφ) is R's last row and does not depend on ψ.
-Process noise Q, added once per step (P⁻ = F P Fᵀ + Q), with the white noises per sample:
-
-* ν: accelerometer white noise per sample, (σ_a T)² I; the roll/pitch white noise σ_φθ of the
-  AHRS through the gravity term, (g σ_φθ T)² (a aᵀ + b bᵀ), a = ∂(Rᵀe₃)/∂φ, b = ∂(Rᵀe₃)/∂θ; model inflation q_ν² T I;
-* ψ: gyro white noise (on q and r) per sample through T(Θ), (σ_g T)²/cos²θ;
-* b_g: random walk, σ_w² T; b_ψ: Gauss–Markov, σ_ψb² (1 − e^{−2T/τ});
-* N, E: q_p² T, the random walk a slowly wandering velocity error the state does not hold
-  (a DVL bias of steady σ_b and correlation time τ_b integrates to 2 σ_b² τ_b t for t ≫ τ_b,
-  Gelb 1974 §3.8) — a "consider" inflation instead of three more states.
-
-The gyro noise through ω×ν ((σ_g |ν| T)², over two orders below the accelerometer's) and the
-attitude noise through R in ṗ (zero horizontally in level flight) are left out. T is the time
-since the last IMU reading: the control period when the IMU is due every step, as normally.
-
-Measurements, processed sequentially in the order heading, DVL, depth, fixes (one corrector
-per sensor with its own H; with independent noises this equals the joint update of a linear
-filter):
-
-* heading (the IMU's ψ_m): h = ψ + b_ψ + B sin ψ + C cos ψ, innovation wrapped to (−π, π],
-  R = σ_ψ²;
-* 'dvl' with bottom lock (``valid``): h = (1+s)ν, R = (σ_dvl² + σ_dvl,bias²) I₃; a ping without
-  lock is skipped, not an outlier: the IMU bridges ν and the covariance grows;
-* 'depth': z = (p − p_atm)/(ρ g), h = D, R = σ_D²;
-* 'usbl', 'gps' (``FixReading``, ``valid``): the fix is the position at t − L, L the source's
-  latency; to first order h = p − L R(Θ) ν, H = [I₃, −L R, −L e₃ × Rν, 0] (the ψ column of
-  the latency term kept), R = σ_fix² I₃ with the fix's own σ.
-
-Each is gated on its normalised innovation squared d² = yᵀ S⁻¹ y, χ² with the measurement's
-dimension when the filter is consistent (Bar-Shalom, Li & Kirubarajan 2001 §5.4.2), against
-the quantile at ``gate_probability``: a reading over the gate is rejected and counted. The
-covariance update is Joseph's form P⁺ = (I − KH) P (I − KH)ᵀ + K R Kᵀ (Bar-Shalom et al. 2001
-ch. 5; the form Fossen's MSS INS filters use), P symmetrised once per step. With exact models
-the filter is consistent in the NEES sense of Bar-Shalom et al. §5.4.2 (``test/unit/auv_guidance/test_ekf.py``).
-
-Initialisation: p from the initial fix with σ_0 on every axis; ν = 0 with σ 0.5 m/s; ψ = ψ_m
-of the first IMU reading with variance σ_ψ² + σ_ψb² and covariance −σ_ψb² with b_ψ (the
-measured heading ψ + b_ψ is known to σ_ψ); b_g, b_ψ, s zero with their σ. The first DVL and
-depth readings are taken without the gate (the priors, 0.5 m/s and σ_0, are not a test of
-them). The first IMU reading initialises ψ and is not also used as a heading measurement;
-nothing is propagated or corrected before it. ``distance`` is the horizontal path length of
-the prediction steps (fix corrections are not travel), like ``DeadReckoning.distance``. The
-output is the
-plant's 12-state [u v w p q r N E D φ θ ψ]: ν̂, the IMU rates with r − b̂_g, p̂, the AHRS φ θ
-and ψ̂ in (−π, π].
+The first IMU reading initialises ψ (nothing is propagated or corrected before it); the first DVL
+and depth readings are taken without the gate. ``distance`` is the horizontal path length of the
+prediction steps. The output is the plant's 12-state [u v w p q r N E D φ θ ψ]: ν̂, the IMU rates
+with r − b̂_g, p̂, the AHRS φ θ and ψ̂ in (−π, π].
 """
 
 from __future__ import annotations

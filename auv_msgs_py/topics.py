@@ -1,4 +1,5 @@
-"""Topic names and QoS of the contract (documented in README.md, "The message contract").
+"""Topic names and QoS of the contract; the docs' message-contract page (docs/contract.md) lists
+every ``Topic`` defined here.
 
 QoS is described here as plain data so the recorder can write it into bag metadata;
 ``auv_ros.qos.to_rclpy`` turns a spec into an rclpy QoSProfile.

@@ -7,7 +7,7 @@
 #   I = 24.13 kgf m s^2 = 236.634 kg m^2 = izz - Nrdot   (planar motion mechanism, Guo §6)
 #   b = 32.50 kgf m s^2 = 318.716 N m s^2 = -Nrr        (yaw step responses)
 # Everything else is an estimate from the equivalent ellipsoid a, b, c = 1.0, 0.5, 0.3 m
-# (the box's inscribed ellipsoid), as below; the module docstring's AUV-HM1 section has the derivations.
+# (the box's inscribed ellipsoid), as below; docs/models/planar-twin-thruster.md (AUV-HM1) has the derivations.
 # Open loop the finless hull is directionally unstable (Munk moment -(m22 - m11) u_r v_r with
 # m22 - m11 = 206 kg against quadratic yaw damping only): fly it with a heading controller.
 name: auv_hm1

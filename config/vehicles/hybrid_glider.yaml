@@ -2,11 +2,11 @@
 # control of hybrid underwater glider in vertical plane", Adv. Technol. Innov. 5(3), 135-146: a
 # torpedo-shaped glider with a buoyancy engine, a moving mass and a stern propeller.
 # Model hybrid_glider (auv_dynamics/hybrid_glider.py): the vertical plane only (surge, heave,
-# pitch; heading north), Nguyen eqs (1)-(8); its docstring derives every number below.
+# pitch; heading north), Nguyen eqs (1)-(8); docs/models/hybrid-glider.md derives every number below.
 # Nguyen's Table 1 gives m, Iyy, m_m, W - B and the REMUS coefficients of Prestero 2001
 # ("Verification of a six-degree of freedom simulation model for the REMUS AUV", MIT/WHOI MS
 # thesis), from which the lift terms come too (with a larger tail); the rest is ours.
-# Resolved against the paper (see the module docstring):
+# Resolved against the paper (see docs/models/hybrid-glider.md):
 #   Iyy  Table 1's 1.29 kg m^2 is a 0.136 m radius of gyration: no 70 kg, 1.33 m hull has it ->
 #        REMUS's mass distribution, 70 * 3.45 / 30.48 = 7.923 kg m^2
 #   W-B  Table 1's +-0.7 kg is the engine's full stroke; Fig. 8(a)'s +-2 N the glide setting

@@ -1,9 +1,9 @@
 # "Maritime I" (Laboratory of Underwater Vehicles and Intelligent Systems, Shanghai Maritime
-# University), the underactuated vehicle of the sliding-mode tracking and obstacle-avoidance paper
-# (shared/papers/underactuated-smc-tracking-obstacle-avoidance.txt): horizontal plane, two main
+# University), the underactuated vehicle of the hybrid sliding-mode tracking and obstacle-avoidance
+# paper (docs/papers/underactuated-smc.md): horizontal plane, two main
 # thrusters off the centre line, no side thruster (its Fig. 1), the model of its eq. (2) after
 # Ashrafiuon et al. 2008, saturation (22) tau_X <= 200 N, tau_N <= 100 N m.
-# Model planar_twin_thruster (auv_dynamics/planar_twin_thruster.py, its Maritime I section):
+# Model planar_twin_thruster (auv_dynamics/planar_twin_thruster.py; docs/models/planar-twin-thruster.md):
 #   m11 u_dot = m22 v r - d11 u - d11q |u| u + tau_X
 #   m22 v_dot = -m11 u r - d22 v - d22q |v| v
 #   m33 r_dot = (m11 - m22) u v - d33 r - d33q |r| r + tau_N
@@ -14,7 +14,7 @@
 # d33 = 50 kg m^2/s; with the quadratic damping d11q = 100 kg/m, d22q = 200 kg/m,
 # d33q = 100 kg m^2 that the planar underactuated-AUV literature adds to it (Repoulias &
 # Papadopoulos 2007, Ocean Eng. 34, 1650-1667). Numbers taken from public re-implementations of
-# those simulations (the papers' own tables were not available here). Why this set: the paper's
+# those simulations (docs/models/planar-twin-thruster.md). Why this set: the paper's
 # model form, a small AUV, and its scale fits (22): full thrust 200 N gives a top speed of
 # 1.107 m/s (70 U + 100 U^2 = 200), so the paper's 1 m/s circle runs close to saturation
 # (174 N for u = 1 m/s, r = 0.1 rad/s), and 100 N m a steady turn of 0.781 rad/s.

@@ -79,7 +79,7 @@ def test_small_rudder_turn_matches_linear_theory() -> None:
 def test_turning_circle_tightens_with_rudder() -> None:
     diameters = [_turning_diameter(a)[0] for a in (5.0, 10.0, 20.0)]
     assert diameters[0] > diameters[1] > diameters[2]
-    assert 20.0 < diameters[2] < 60.0  # about 6 hull lengths at 20° (see README)
+    assert 20.0 < diameters[2] < 60.0  # about 6 hull lengths at 20° (see docs/models/nps-auv2.md)
 
 
 def test_hull_moving_with_the_water_drifts_with_the_current() -> None:
