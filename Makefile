@@ -3,8 +3,12 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+# the docs tools, pinned apart from the runtime, go into the same .venv
+DOCS_STAMP := $(VENV)/.installed-docs
+# what the type checker covers: the contract, the cores, the pipeline and the configuration
+TYPED  := auv_msgs_py auv_dynamics auv_guidance auv_control auv_pipeline auv_config
 
-.PHONY: venv demo test test-quick lint bench clean
+.PHONY: venv demo test test-quick lint typecheck docs docs-serve bench clean
 
 venv: $(STAMP)
 
@@ -15,18 +19,33 @@ $(STAMP): requirements.txt setup.py
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
+$(DOCS_STAMP): requirements-docs.txt $(STAMP)
+	$(PY) -m pip install --quiet -r requirements-docs.txt
+	touch $(DOCS_STAMP)
+
 demo: venv
 	$(VENV)/bin/auv-sim run gao2012_3d --sea waves --analyze
 
-test: venv
-	$(PY) -m ruff check .
+# everything CI runs: lint, types, the docs built strictly, every test
+test: lint docs
 	$(PY) -m pytest -q
 
+# the fast tier: no test marked slow or graph (each of those takes over ~2 s)
 test-quick: venv
-	$(PY) -m pytest -q -m "not slow"
+	$(PY) -m pytest -q -m "not slow and not graph"
 
 lint: venv
 	$(PY) -m ruff check .
+
+typecheck: venv
+	$(PY) -m mypy $(TYPED)
+
+# the docs site (docs/, mkdocs.yml): no broken link, no missing page, no warning
+docs: $(DOCS_STAMP)
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --site-dir site
+
+docs-serve: $(DOCS_STAMP)
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs serve
 
 bench: venv
 	$(PY) bench/bench_headless.py
@@ -35,23 +54,5 @@ bench: venv
 	$(PY) bench/bench_analysis.py
 	$(PY) bench/bench_campaign.py
 
-# The docs site (docs/, mkdocs.yml): its tools, pinned apart, go into the same .venv.
-DOCS_STAMP := $(VENV)/.installed-docs
-
-.PHONY: docs docs-serve
-
-$(DOCS_STAMP): requirements-docs.txt $(STAMP)
-	$(PY) -m pip install --quiet -r requirements-docs.txt
-	touch $(DOCS_STAMP)
-
-docs: $(DOCS_STAMP)
-	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --site-dir site
-
-docs-serve: $(DOCS_STAMP)
-	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs serve
-
-# make test also builds the docs strictly (no broken link, no missing page, no warning)
-test: docs
-
 clean:
-	rm -rf $(VENV) runs .pytest_cache
+	rm -rf $(VENV) runs site .pytest_cache

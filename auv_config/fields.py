@@ -184,12 +184,12 @@ def check_number(
     rng = _bounds(low, high, strict_low, ceiling)
     if isinstance(value, bool) or not isinstance(value, int | float) or not _finite(value):
         raise ConfigError(f'{where}: must be a finite number{rng}, got {shown(value)}')
-    value = float(value)
+    number = float(value)
     top = high if high is not None else ceiling
-    below = low is not None and (value <= low if strict_low else value < low)
-    if below or (top is not None and value > top):
-        raise ConfigError(f'{where}: must be a finite number{rng}, got {value:g}')
-    return value
+    below = low is not None and (number <= low if strict_low else number < low)
+    if below or (top is not None and number > top):
+        raise ConfigError(f'{where}: must be a finite number{rng}, got {number:g}')
+    return number
 
 
 def _finite(value: float) -> bool:

@@ -63,7 +63,7 @@ class _Loader(yaml.SafeLoader):
         self._aliased = False
         self._checked: set[Node] = set()
 
-    def compose_node(self, parent: Node | None, index: Any) -> Node:
+    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
         """Compose one node, at most ``MAX_DEPTH`` collections deep."""
         if self.check_event(yaml.AliasEvent):
             self._aliased = True
@@ -71,15 +71,15 @@ class _Loader(yaml.SafeLoader):
         try:
             if self._depth > MAX_DEPTH:
                 raise ComposerError(None, None, f'nested too deeply (more than {MAX_DEPTH} levels)',
-                                    self.peek_event().start_mark)
+                                    self.get_mark())
             return super().compose_node(parent, index)
         finally:
             self._depth -= 1
 
-    def compose_document(self) -> Node:
+    def compose_document(self) -> Node | None:
         """Compose the document and, if it has aliases, bound what they expand to."""
         node = super().compose_document()
-        if self._aliased:
+        if self._aliased and node is not None:
             _expanded(node, 1, {})
         return node
 

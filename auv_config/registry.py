@@ -21,6 +21,13 @@ from auv_dynamics.plant import InitialState
 from auv_dynamics.sensors import SensorSpec
 from auv_dynamics.vehicle import VehicleParams
 from auv_msgs_py.depth_profile import DepthProfile
+from auv_pipeline.closed_loop import Controller, Guidance
+from auv_pipeline.navigation import Navigator
+
+#: an entry's parameters: what its ``parse`` makes of the YAML and its ``build`` takes
+P = TypeVar('P')
+#: a design model's type
+D = TypeVar('D')
 
 
 @dataclass(frozen=True)
@@ -37,17 +44,17 @@ class BuildContext:
 
 
 @dataclass(frozen=True)
-class NavigatorEntry:
+class NavigatorEntry(Generic[P]):
     """A navigator: ``reads`` the sensor names (or ``truth``) it takes each step."""
 
     name: str
-    parse: Callable[[Fields, BuildContext], Any]
-    build: Callable[[Any, BuildContext], Any]
-    reads: Callable[[Any], tuple[str, ...]]
+    parse: Callable[[Fields, BuildContext], P]
+    build: Callable[[P, BuildContext], Navigator]
+    reads: Callable[[P], tuple[str, ...]]
 
 
 @dataclass(frozen=True)
-class GuidanceEntry:
+class GuidanceEntry(Generic[P]):
     """A guidance law: reads the estimate and the active leg (and ``time`` for a law of time),
     outputs the guidance state; ``depth_profile`` gives the vertical reference it follows along
     the route, if any (the recorder stores it, the analysis measures against it). ``path``: a law
@@ -56,15 +63,15 @@ class GuidanceEntry:
     its route unless the scenario gives one."""
 
     name: str
-    parse: Callable[[Fields, BuildContext], Any]
-    build: Callable[[Any, BuildContext], Any]
-    depth_profile: Callable[[Any], DepthProfile | None]
+    parse: Callable[[Fields, BuildContext], P]
+    build: Callable[[P, BuildContext], Guidance]
+    depth_profile: Callable[[P], DepthProfile | None]
     reads: tuple[str, ...] = ('estimate', 'leg')
-    path: Callable[[Any, float], list[tuple[float, float]]] | None = None
+    path: Callable[[P, float], list[tuple[float, float]]] | None = None
 
 
 @dataclass(frozen=True)
-class ControllerEntry:
+class ControllerEntry(Generic[P]):
     """A controller ``law(estimate, reference) -> ControlOutput`` for one of ``planes``, driving
     ``drives(params, context)`` joints; ``diagnostics`` if it publishes a sliding surface;
     ``design``: its design as JSON-ready data (gains, bounds, the model it was designed on) for
@@ -72,35 +79,36 @@ class ControllerEntry:
 
     name: str
     planes: tuple[str, ...]
-    parse: Callable[[Fields, BuildContext], Any]
-    build: Callable[[Any, BuildContext], Any]
-    drives: Callable[[Any, BuildContext], tuple[str, ...]]
-    reads: tuple[str, ...] | Callable[[Any], tuple[str, ...]] = ('estimate', 'guidance')
+    parse: Callable[[Fields, BuildContext], P]
+    build: Callable[[P, BuildContext], Controller]
+    drives: Callable[[P, BuildContext], tuple[str, ...]]
+    reads: tuple[str, ...] | Callable[[P], tuple[str, ...]] = ('estimate', 'guidance')
     diagnostics: bool = False
-    design: Callable[[Any], Mapping[str, Any]] | None = None
+    design: Callable[[P], Mapping[str, Any]] | None = None
 
-    def inputs(self, params: Any) -> tuple[str, ...]:
+    def inputs(self, params: P) -> tuple[str, ...]:
         """What the law of ``params`` reads (``reads``, or what it gives for these parameters)."""
         return self.reads(params) if callable(self.reads) else self.reads
 
 
 @dataclass(frozen=True)
-class OneJoint:
+class OneJoint(Generic[P]):
     """The parameters of a law that drives one joint, and that joint."""
 
-    params: Any
+    params: P
     joint: str
 
 
-def one_joint_controller(name: str, plane: str, parse: Callable[[Fields, BuildContext], OneJoint],
-                         law: Callable[[Any, str], Any], diagnostics: bool = False) -> ControllerEntry:
+def one_joint_controller(name: str, plane: str, parse: Callable[[Fields, BuildContext], OneJoint[P]],
+                         law: Callable[[P, str], Controller],
+                         diagnostics: bool = False) -> ControllerEntry[OneJoint[P]]:
     """The entry of a controller ``law(params, joint)`` of one plane that drives one joint."""
     return ControllerEntry(name=name, planes=(plane,), parse=parse,
                            build=lambda p, _ctx: law(p.params, p.joint), drives=lambda p, _ctx: (p.joint,),
                            diagnostics=diagnostics)
 
 
-E = TypeVar('E', NavigatorEntry, GuidanceEntry, ControllerEntry)
+E = TypeVar('E', NavigatorEntry[Any], GuidanceEntry[Any], ControllerEntry[Any])
 
 
 class Registry(Generic[E]):
@@ -134,11 +142,16 @@ class Registry(Generic[E]):
         return self._entries[name]
 
 
-def design_model(ctx: BuildContext, which: str, f: Fields, controller: str) -> Any:
-    """The vehicle model class's design derivatives ``which`` ('yaw', 'diving'), or a ConfigError
-    saying that ``controller`` does not fit the vehicle."""
+def design_model(ctx: BuildContext, which: str, f: Fields, controller: str, kind: type[D]) -> D:
+    """The vehicle model class's design model ``which`` ('yaw', 'diving', …) of type ``kind``, or a
+    ConfigError saying that ``controller`` does not fit the vehicle."""
     provider = model_class(ctx.vehicle).design.get(which)
     if provider is None:
         raise ConfigError(f'{f.where("type")}: {controller} needs a {which} design model, which vehicle '
                           f'{shown(ctx.vehicle.name)} (model {ctx.vehicle.model}) does not provide')
-    return provider(ctx.vehicle)
+    model = provider(ctx.vehicle)
+    if not isinstance(model, kind):
+        msg = (f'model {ctx.vehicle.model}: its {which} design model is a {type(model).__name__}, '
+               f'not a {kind.__name__}')
+        raise TypeError(msg)
+    return model

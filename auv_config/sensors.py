@@ -87,10 +87,10 @@ def parse_sensor(f: Fields, base: SensorSpec) -> SensorSpec:
     """``base`` with the fields ``f`` sets: ``rate`` (Hz, in [0.001, 1000]), ``until`` (s, ≥ 0),
     ``glitch`` ([start, end] s, 0 ≤ start ≤ end), the error terms of each quantity (see
     ``TERM_BOUNDS``) and the sensor's other figures (see ``BOUNDS``)."""
-    names = [fl.name for fl in dataclasses.fields(base)]  # type: ignore[arg-type]
+    names = [fl.name for fl in dataclasses.fields(base)]
     f.only(names)
     values = {name: _value(f, name, getattr(base, name)) for name in names if f.has(name)}
-    return dataclasses.replace(base, **values)  # type: ignore[type-var]
+    return dataclasses.replace(base, **values)
 
 
 @functools.cache
@@ -151,7 +151,7 @@ def tune_sensors(f: Fields, preset: str, carried: tuple[SensorSpec, ...],
     f.only(('preset', *kinds, *(a for a in AIDS if a not in kinds)))
     if f.has('preset'):
         preset = _preset_name(f)
-        carried = tuple(dataclasses.replace(preset_spec(preset, s.kind), rate=s.rate) for s in carried)  # type: ignore[type-var]
+        carried = tuple(dataclasses.replace(preset_spec(preset, s.kind), rate=s.rate) for s in carried)
     added = tuple(preset_spec(preset, kind) for kind in f.data if kind in AIDS and kind not in kinds)
     tuned = tuple(parse_sensor(f.sub(s.kind), s) if f.has(s.kind) else s for s in (*carried, *added))
     for spec in tuned:

@@ -27,7 +27,7 @@ NS = 1_000_000_000
 
 def to_ns(t: Any) -> int:
     """Integer nanoseconds of a builtin_interfaces/Time."""
-    return t.sec * NS + t.nanosec
+    return int(t.sec) * NS + int(t.nanosec)
 
 
 def state_from_odometry(msg: Any) -> list[float] | None:

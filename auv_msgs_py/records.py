@@ -22,7 +22,6 @@ import typing
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from enum import Enum, IntEnum
-from functools import cache
 from operator import attrgetter
 from typing import Any, Generic, TypeVar
 
@@ -123,31 +122,31 @@ class RecordCodec(Generic[R]):
 def _column(f: dataclasses.Field[Any], hint: Any) -> Column:
     """The column of field ``f`` of type ``hint``."""
     optional = f.default is not dataclasses.MISSING
-    common = {'name': f.name, 'optional': optional, 'default': f.default if optional else None}
+    default = f.default if optional else None
     meta = f.metadata
     if 'prefix' in meta:
-        return Column(shape=Shape.NUMBERED, kind=float, prefix=meta['prefix'], **common)
+        return Column(f.name, Shape.NUMBERED, float, (), optional, default, prefix=meta['prefix'])
     if meta.get('by_name'):
-        return Column(shape=Shape.BY_NAME, kind=typing.get_args(hint)[0], **common)
+        return Column(f.name, Shape.BY_NAME, typing.get_args(hint)[0], (), optional, default)
     if dataclasses.is_dataclass(hint):
-        return Column(shape=Shape.NESTED, kind=hint, **common)  # type: ignore[arg-type]
+        return Column(f.name, Shape.NESTED, hint, (), optional, default)  # type: ignore[arg-type]
     keys, fmt = tuple(meta.get('keys') or (f.name,)), meta.get('fmt', '')
     if typing.get_origin(hint) is tuple:
         args = typing.get_args(hint)
         if len(args) != len(keys) or Ellipsis in args:
             msg = f'{f.name}: a fixed tuple needs one wire key per element, has {keys}'
             raise TypeError(msg)
-        return Column(shape=Shape.FIXED, kind=args[0], keys=keys, fmt=fmt, **common)
-    return Column(shape=Shape.SCALAR, kind=hint, keys=keys, fmt=fmt, **common)
+        return Column(f.name, Shape.FIXED, args[0], keys, optional, default, fmt)
+    return Column(f.name, Shape.SCALAR, hint, keys, optional, default, fmt)
 
 
 def _encoder(c: Column) -> Encoder:
     """The encoder of column ``c``."""
     if c.shape is Shape.NESTED:
-        nested = codec(c.kind)
+        nested: RecordCodec[Any] = codec(c.kind)
         return lambda value, out: out.extend(nested.encode(value))
     if c.shape is Shape.BY_NAME:
-        item = codec(c.kind)
+        item: RecordCodec[Any] = codec(c.kind)
         return lambda value, out: out.extend((f'{v.name}.{k}', text) for v in value
                                              for k, text in item.encode(v) if k != 'name')
     text = _formatter(c.kind, c.fmt)
@@ -187,7 +186,7 @@ def _formatter(kind: type, fmt: str) -> Callable[[Any], str]:
 def _decoder(c: Column, complete: bool, finite: bool) -> Decoder:
     """The decoder of column ``c`` (``RecordCodec.decode`` says what ``complete`` and ``finite`` mean)."""
     if c.shape is Shape.NESTED:
-        nested = codec(c.kind)
+        nested: RecordCodec[Any] = codec(c.kind)
 
         def record(kv: Mapping[str, str]) -> Any:
             got = nested.decode(kv, complete=complete, finite=finite)
@@ -203,7 +202,7 @@ def _decoder(c: Column, complete: bool, finite: bool) -> Decoder:
             return tuple(float(kv[f'{prefix}{i}']) for i in range(1, count + 1))
         return numbered_values
     if c.shape is Shape.BY_NAME:
-        item = codec(c.kind)
+        item: RecordCodec[Any] = codec(c.kind)
         return lambda kv: _decode_named(item, kv)
     parse = _PARSERS.get(c.kind, c.kind)
     check = finite and c.kind is float and not c.optional
@@ -263,10 +262,15 @@ def _bool(text: str) -> bool:
 _PARSERS: dict[type, Callable[[str], Any]] = {float: float, int: int, bool: _bool, str: str}
 
 
-@cache
 def codec(cls: type[R]) -> RecordCodec[R]:
     """The codec of record type ``cls`` (one per type)."""
-    return RecordCodec(cls)
+    got = _CODECS.get(cls)
+    if got is None:
+        got = _CODECS[cls] = RecordCodec(cls)
+    return got
+
+
+_CODECS: dict[type, RecordCodec[Any]] = {}
 
 
 def table_columns(record: Any) -> Iterator[tuple[str, type, int]]:

@@ -21,7 +21,8 @@ class Navigator(Protocol):
     ``covariance`` the 6×6 pose covariance, row-major in NED/FRD order [N E D φ θ ψ], or None;
     ``position_covariance`` its horizontal block (P_NN, P_NE, P_EE), or None."""
 
-    reads: tuple[str, ...]
+    @property
+    def reads(self) -> tuple[str, ...]: ...
 
     def update(self, readings: Mapping[str, Any]) -> list[float]: ...
 

@@ -1,5 +1,7 @@
 """The controller registry: ``controllers.<plane>.type`` of a closed-loop scenario."""
 
+from typing import Any
+
 from auv_config.controllers import (
     depth_pd,
     gao2012_depth_smc,
@@ -10,7 +12,7 @@ from auv_config.controllers import (
 )
 from auv_config.registry import ControllerEntry, Registry
 
-CONTROLLERS: Registry[ControllerEntry] = Registry('controller')
+CONTROLLERS: Registry[ControllerEntry[Any]] = Registry('controller')
 CONTROLLERS.register(gao2012_heading_smc.ENTRY)
 CONTROLLERS.register(gao2012_depth_smc.ENTRY)
 CONTROLLERS.register(depth_pd.ENTRY)

@@ -19,9 +19,9 @@ NAME = 'depth_pd'
 K_Z_MAX, K_MAX = 10.0, 100.0
 
 
-def parse(f: Fields, ctx: BuildContext) -> OneJoint:
+def parse(f: Fields, ctx: BuildContext) -> OneJoint[DepthPdParams]:
     f.only(('type', 'k_z', 'max_pitch_deg', 'k_theta', 'k_q'))
-    derivatives: DivingDerivatives = design_model(ctx, 'diving', f, NAME)
+    derivatives = design_model(ctx, 'diving', f, NAME, DivingDerivatives)
     d = DepthPdParams()
     params = DepthPdParams(
         k_z=f.positive('k_z', d.k_z, ceiling=K_Z_MAX),

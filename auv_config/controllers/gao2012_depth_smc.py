@@ -24,9 +24,9 @@ INTEGRAL_POLES = (0.0, -0.2, -0.3, -0.4, -0.5)
 POLE_MIN, ETA_MAX, PHI0_MAX = -100.0, 10.0, 1000.0
 
 
-def parse(f: Fields, ctx: BuildContext) -> OneJoint:
+def parse(f: Fields, ctx: BuildContext) -> OneJoint[DepthSmcParams]:
     f.only(('type', 'design_speed', 'poles', 'eta', 'phi0', 'phi_max', 'integral'))
-    derivatives: DivingDerivatives = design_model(ctx, 'diving', f, NAME)
+    derivatives = design_model(ctx, 'diving', f, NAME, DivingDerivatives)
     joint = derivatives.joint
     integral = f.boolean('integral', False)
     speed = f.number('design_speed', 1.5, low=0.1, high=10.0)

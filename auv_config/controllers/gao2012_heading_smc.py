@@ -22,10 +22,10 @@ NAME = 'gao2012_heading_smc'
 RATE_MAX, GAIN_MAX = 10.0, 100.0
 
 
-def parse(f: Fields, ctx: BuildContext) -> OneJoint:
+def parse(f: Fields, ctx: BuildContext) -> OneJoint[HeadingSmcParams]:
     f.only(('type', 'design_speed', 'lam', 'eta1', 'phi1', 'lam2', 'eta2', 'phi2', 'singular_cos', 'rate_share',
             'rate_tau'))
-    derivatives: YawDerivatives = design_model(ctx, 'yaw', f, NAME)
+    derivatives = design_model(ctx, 'yaw', f, NAME, YawDerivatives)
     if not derivatives.inertia > 0.0 or derivatives.n_delta == 0.0:
         raise ConfigError(f'{f.where("type")}: {NAME} needs a yaw model with I_z - N_ṙ > 0 and a rudder that '
                           f'turns the vehicle (N_δ ≠ 0); vehicle {shown(ctx.vehicle.name)} has '

@@ -37,6 +37,7 @@ from auv_control.smflc import DesignModel, FuzzyMap, Partition, check_design, ma
 from auv_control.yaw_allocation import DifferentialThrust, RudderAllocation
 from auv_dynamics.design import ThrustYawModel, YawDerivatives
 from auv_dynamics.models import model_class
+from auv_pipeline.closed_loop import Controller
 
 SMFLC, CRISP = 'guo2003_smflc', 'guo2003_boundary_layer'
 #: the largest yaw-moment scale or gain (N·m), uncertainty bound (N·m) and reaching rate η (1/s²)
@@ -50,13 +51,13 @@ def _allocation(f: Fields, ctx: BuildContext, name: str) -> tuple[RudderAllocati
     """The yaw-moment allocation the vehicle offers (a rudder, or two thrusters) and its yaw inertia."""
     design = model_class(ctx.vehicle).design
     if 'thrust_yaw' in design:
-        model: ThrustYawModel = design['thrust_yaw'](ctx.vehicle)
+        model = design_model(ctx, 'thrust_yaw', f, name, ThrustYawModel)
         spec = {a.name: a.limits for a in ctx.vehicle.actuators}
         port, starboard = (spec[j] for j in model.joints)
         return DifferentialThrust(model, f.number('cruise_speed', 0.8, low=0.0, high=10.0),
                                   f.number('k_speed', 200.0, low=0.0, ceiling=MOMENT_MAX),
                                   ((port.low, port.high), (starboard.low, starboard.high))), model.inertia
-    derivatives: YawDerivatives = design_model(ctx, 'yaw', f, name)
+    derivatives = design_model(ctx, 'yaw', f, name, YawDerivatives)
     if not derivatives.inertia > 0.0 or derivatives.n_delta == 0.0:
         raise ConfigError(f'{f.where("type")}: {name} needs a yaw model with I_z - N_ṙ > 0 and a rudder that '
                           f'turns the vehicle; vehicle {shown(ctx.vehicle.name)} has none')
@@ -139,7 +140,7 @@ def parse_crisp(f: Fields, ctx: BuildContext) -> Setup:
 
 
 def _entry(name: str, parse: Callable[[Fields, BuildContext], Setup],
-           law: Callable[[Any, Any], Any]) -> ControllerEntry:
+           law: Callable[[Any, Any], Controller]) -> ControllerEntry[Setup]:
     return ControllerEntry(name=name, planes=('heading',), parse=parse,
                            build=lambda s, _ctx: law(s.params, s.allocation),
                            drives=lambda s, _ctx: s.allocation.joints, diagnostics=True,

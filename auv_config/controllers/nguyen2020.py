@@ -35,6 +35,7 @@ from auv_control.adaptive import CommandFilterParams
 from auv_control.adaptive_speed import SPEED_PARAMETERS, NguyenSpeed, NguyenSpeedParams
 from auv_control.backstepping_pitch import PITCH_PARAMETERS, NguyenPitch, NguyenPitchParams
 from auv_dynamics.design import GliderDesign
+from auv_pipeline.closed_loop import Controller
 
 PITCH, SPEED = 'nguyen2020_pitch', 'nguyen2020_speed'
 #: the largest gain, layer, bound or time constant a field takes
@@ -88,7 +89,7 @@ def _made(f: Fields, name: str, build: Callable[[], Any]) -> Any:
 
 
 def _glider(f: Fields, ctx: BuildContext, name: str) -> GliderDesign:
-    return design_model(ctx, 'glider', f, name)
+    return design_model(ctx, 'glider', f, name, GliderDesign)
 
 
 def parse_pitch(f: Fields, ctx: BuildContext) -> Setup:
@@ -124,7 +125,7 @@ def _joints(s: Setup) -> tuple[str, ...]:
 
 
 def _entry(name: str, plane: str, parse: Callable[[Fields, BuildContext], Setup],
-           law: Callable[[Any, float], Any]) -> ControllerEntry:
+           law: Callable[[Any, float], Controller]) -> ControllerEntry[Setup]:
     return ControllerEntry(name=name, planes=(plane,), parse=parse,
                            build=lambda s, ctx: law(s.params, ctx.control_period),
                            drives=lambda s, _ctx: _joints(s), diagnostics=True, design=lambda s: s.design)

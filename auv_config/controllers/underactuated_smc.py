@@ -73,7 +73,7 @@ def _avoidance(f: Fields) -> AvoidanceParams:
 def parse(f: Fields, ctx: BuildContext) -> Setup:
     f.only(('type', 'k', 'surge_lambda', 'k1', 'k2', 'k3', 'surge_gain', 'yaw_gain', 'surge_layer', 'yaw_layer',
             'tau_x_max', 'tau_n_max', 'min_surge', 'rate_filter', 'sideslip_tau', 'model_error', 'avoidance'))
-    d: PlanarDesign = design_model(ctx, 'planar', f, NAME)
+    d = design_model(ctx, 'planar', f, NAME, PlanarDesign)
     tau_x, tau_n = f.positive('tau_x_max', 200.0, ceiling=1.0e5), f.positive('tau_n_max', 100.0, ceiling=1.0e5)
     try:
         params = UnderactuatedSmcParams(

@@ -36,6 +36,8 @@ from auv_config.scenario import load_scenario
 from auv_sim.cli import main
 from auv_sim.headless import run_headless
 
+pytestmark = pytest.mark.slow
+
 SHIPPED = sorted((CONFIG / 'scenarios').glob('*.yaml'))
 VEHICLE = yaml.safe_load((CONFIG / 'vehicles' / 'nps_auv2.yaml').read_text())
 NAMED_SEAS = yaml.safe_load((CONFIG / 'seas.yaml').read_text())

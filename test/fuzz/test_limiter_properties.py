@@ -49,6 +49,8 @@ from auv_control.limiter import SaturationRateLimiter
 from auv_dynamics.vehicle import Limits
 from auv_pipeline.command import CommandStage
 
+pytestmark = pytest.mark.slow
+
 BIG = sys.float_info.max
 NONFINITE = (math.nan, math.inf, -math.inf)
 

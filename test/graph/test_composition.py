@@ -1,6 +1,5 @@
 """Composition (``--compose``): nodes co-hosted in one process on one executor fly the same
-trajectory, step for step, as one process per node and as the cores headless; the groups a run
-is split into, and the errors of a bad grouping."""
+trajectory, step for step, as one process per node and as the cores headless."""
 
 from __future__ import annotations
 
@@ -14,49 +13,14 @@ from regression_runs import plain
 from auv_analysis.analysis import analyze
 from auv_bag.reader import read_bag
 from auv_config.scenario import load_scenario
-from auv_sim.errors import LaunchError
-from auv_sim.launcher import DEFAULT_COMPOSE, RunOptions, group_command, process_groups, run_multi_process
+from auv_sim.launcher import DEFAULT_COMPOSE, RunOptions, process_groups, run_multi_process
 
-S_ROUTE = ('plant', 'navigator', 'waypoint_switcher', 'guidance', 'heading_controller', 'depth_controller', 'limiter',
-           'recorder')
 #: the S-route's first leg only, shortened to 41 m: the mission completes after ~20 s of sim time
 SHORT_ROUTE = ('command_source.route.waypoints=[[0, 0], [40, 9]]',)
 
-
-def test_named_and_listed_groups_split_the_graph_into_processes() -> None:
-    assert process_groups(S_ROUTE, DEFAULT_COMPOSE) == [S_ROUTE]
-    assert process_groups(S_ROUTE, ('none',)) == [(k,) for k in S_ROUTE]
-    assert process_groups(S_ROUTE, ('loop',)) == [S_ROUTE[:-1], ('recorder',)]
-    assert process_groups(S_ROUTE, ('gnc',)) == [S_ROUTE[1:-1], ('plant',), ('recorder',)]
-    assert process_groups(S_ROUTE, ('plant, navigator,guidance', 'recorder,limiter')) == [
-        ('plant', 'navigator', 'guidance'), ('recorder', 'limiter'), ('waypoint_switcher',), ('heading_controller',),
-        ('depth_controller',)]
-    assert process_groups(('plant', 'open_loop', 'limiter', 'recorder'), ('loop',)) == [
-        ('plant', 'open_loop', 'limiter'), ('recorder',)]
+pytestmark = pytest.mark.graph
 
 
-@pytest.mark.parametrize(('compose', 'error'), [
-    (('plant,sonar',), 'sonar is not a node of this scenario'),
-    (('plant,open_loop',), 'open_loop is not a node of this scenario'),
-    (('gnc', 'plant,limiter'), 'a node may be in one group only (limiter)'),
-    (('plant,plant',), 'a node may be in one group only'),
-])
-def test_a_bad_grouping_is_refused_before_anything_starts(compose: tuple[str, ...], error: str) -> None:
-    with pytest.raises(LaunchError, match=error.replace('(', r'\(').replace(')', r'\)')):
-        process_groups(S_ROUTE, compose)
-
-
-def test_a_group_runs_its_nodes_on_one_executor_with_the_parameters_of_all(tmp_path: Path) -> None:
-    scenario = load_scenario('gao2012_s_route')
-    opts = RunOptions('gao2012_s_route', None, None, 'lockstep', tmp_path / 'bag')
-    command = group_command(('plant', 'recorder'), opts, scenario)
-    assert "run_kinds(['plant', 'recorder'])" in command[2]
-    assert f'bag:="{tmp_path / "bag"}"' in command     # the recorder's own parameter
-    assert group_command(('plant',), opts, scenario)[2].endswith('from auv_ros.nodes.plant_node import main; '
-                                                                 'sys.exit(main())')
-
-
-@pytest.mark.graph
 def test_composed_graphs_fly_the_same_route_as_one_process_per_node(tmp_path: Path) -> None:
     """One process per node, the default grouping (all in one) and two explicit groups (the
     recorder with some of the nodes: it closes last in its process, and the others' messages

@@ -28,6 +28,8 @@ from auv_msgs_py.state import View
 from auv_msgs_py.types import Leg, Mode
 from auv_sim.headless import headless_metrics, run_headless
 
+pytestmark = pytest.mark.slow
+
 #: Guo Fig. 12's second controller: slope 1 at the origin, well inside the balance bound 5.6
 SLOPE_ONE = ('controllers.heading.input={partition: dilating, factor: 0.75}',
              'controllers.heading.output={partition: dilating, factor: 0.4}')

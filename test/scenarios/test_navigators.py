@@ -24,6 +24,8 @@ from auv_msgs_py.state import HORIZONTAL, POSITION
 from auv_msgs_py.types import DepthReading, DvlReading, ImuReading
 from auv_sim.headless import headless_metrics, run_headless
 
+pytestmark = pytest.mark.slow
+
 S = 1_000_000_000
 
 

@@ -21,6 +21,8 @@ from auv_msgs_py.state import View
 from auv_msgs_py.types import MODE_NAMES, AdaptiveState, Mode
 from auv_sim.headless import headless_metrics, run_headless
 
+pytestmark = pytest.mark.slow
+
 NAME = 'nguyen2020_dive_cruise_ascend'
 
 

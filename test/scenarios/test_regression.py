@@ -11,6 +11,8 @@ from pathlib import Path
 import pytest
 from regression_runs import GRAPH, HEADLESS, SEAS, record, record_graph
 
+pytestmark = pytest.mark.slow
+
 RUNS = [(path, s, sea) for path, scenarios in HEADLESS.items() for s in scenarios for sea in SEAS]
 GRAPH_RUNS = [(path, s, sea) for path, runs in GRAPH.items() for s, sea in runs]
 

@@ -27,6 +27,8 @@ from auv_msgs_py.joints import ActuatorKind, Quantity
 from auv_msgs_py.types import GuidanceOutput
 from auv_sim.headless import headless_metrics, run_headless
 
+pytestmark = pytest.mark.slow
+
 # --- the vehicle: state [u v r N E ψ], 6-DOF view with zeros in heave, roll and pitch ------------
 
 

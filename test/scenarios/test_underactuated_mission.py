@@ -18,6 +18,8 @@ from auv_msgs_py import topics as tp
 from auv_msgs_py.state import HORIZONTAL
 from auv_sim.headless import run_headless
 
+pytestmark = pytest.mark.slow
+
 #: the circle the avoidance keeps round the vehicle (AvoidanceParams.vehicle_radius), m
 VEHICLE_RADIUS = 0.3
 OBSTACLE_SCENARIOS = ('underactuated_static_obstacles', 'underactuated_moving_obstacle_stop',

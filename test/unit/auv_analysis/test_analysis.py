@@ -120,6 +120,7 @@ def test_a_cut_short_bag_is_analysed_up_to_the_damage_with_a_warning(tmp_path: P
     assert 0 < record.counts[tp.TRUTH_ODOM.name] < 2000
 
 
+@pytest.mark.slow
 def test_a_file_that_is_not_a_bag_is_one_clear_error(tmp_path: Path) -> None:
     junk = tmp_path / 'junk.mcap'
     junk.write_bytes(b'\x00' * 100)
@@ -136,6 +137,7 @@ def test_a_file_that_is_not_a_bag_is_one_clear_error(tmp_path: Path) -> None:
         read_bag(tmp_path / 'empty')
 
 
+@pytest.mark.slow
 def test_cli_analyze_writes_metrics_figures_and_report(tmp_path: Path) -> None:
     bag = _write_run(tmp_path / 'b')
     out = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'analyze', str(bag)], capture_output=True,
@@ -146,6 +148,7 @@ def test_cli_analyze_writes_metrics_figures_and_report(tmp_path: Path) -> None:
     assert (bag / 'analysis' / 'trajectory.png').stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_compare_puts_runs_side_by_side(tmp_path: Path) -> None:
     a, b = _write_run(tmp_path / 'two', east=2.0), _write_run(tmp_path / 'one', east=-1.0)
     report = compare_bags([a, b], tmp_path / 'cmp')
@@ -181,6 +184,7 @@ def test_fast_cdr_readers_agree_with_rosbags() -> None:
         cdr.diagnostic_values(bytes(raw[:60]))
 
 
+@pytest.mark.slow
 def test_a_bag_without_the_vertical_guidance_keys_still_gets_its_route_metrics(tmp_path: Path) -> None:
     an = analyze(read_bag(_write_run(tmp_path / 'b', vertical=False)))
     assert an.run.route.legs[0].rms == pytest.approx(2.0) and an.run.depth is None
@@ -208,6 +212,7 @@ def test_joint_quantities_come_from_the_recorder_metadata_or_the_field_that_carr
         assert record.planes == ({'heading': ('a', 'c')} if declared else {})
 
 
+@pytest.mark.slow
 def test_a_run_too_short_to_reach_anything_prints_no_empty_metrics() -> None:
     """One second of the S-route: no waypoint, no steady leg — said in words, no `[]`, no `nan`."""
     from auv_config.scenario import load_scenario

@@ -94,6 +94,7 @@ def _closed_bag(path: Path, n: int = 3000) -> list[tuple[str, int, bytes]]:
     return written
 
 
+@pytest.mark.slow
 def test_a_sigkilled_recorder_s_bag_is_reindexed_with_everything_that_reached_the_disk(tmp_path: Path) -> None:
     path = tmp_path / 'run'
     _killed_bag(path)

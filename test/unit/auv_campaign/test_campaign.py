@@ -50,6 +50,7 @@ def _rows(out: Path) -> dict[str, dict[str, Any]]:
     return {r['run_id']: r for r in pq.read_table(out / 'results.parquet').to_pylist()}
 
 
+@pytest.mark.slow
 def test_campaign_on_the_embedded_cluster(campaign: Path, tmp_path: Path) -> None:
     spec = load_spec(str(campaign))
     (tmp_path / 'hm1.yaml').unlink()
@@ -85,6 +86,7 @@ def test_campaign_on_the_embedded_cluster(campaign: Path, tmp_path: Path) -> Non
     assert (out / 'box_cte_rms.png').stat().st_size > 1000
 
 
+@pytest.mark.slow
 def test_interrupted_campaign_keeps_its_rows_and_resumes(campaign: Path, tmp_path: Path) -> None:
     spec = load_spec(str(campaign))
     out = tmp_path / 'out'

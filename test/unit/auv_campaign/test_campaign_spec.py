@@ -110,6 +110,7 @@ def test_cross_variants_follow_the_registries() -> None:
                      ('guo2003_square', ('heading', 'underactuated_smc')), ('nguyen2020_dive_cruise_ascend', None)}
 
 
+@pytest.mark.slow
 def test_shipped_specs_are_valid() -> None:
     mc = load_spec('gao2012_monte_carlo')
     assert mc.size == 2 * 3 * 100 and mc.model_error is not None and mc.model_error.percent == 10.0
@@ -120,6 +121,7 @@ def test_shipped_specs_are_valid() -> None:
     assert nav.size == 3 * 3 * 3 * 2 * 10
 
 
+@pytest.mark.slow
 def test_a_grid_of_whole_sections_is_recorded_as_json_and_grouped_by_its_point() -> None:
     """A grid value that is a mapping (a whole sensors or navigation section) is one Parquet-safe
     column of its JSON, and the report groups the runs by grid point, labelled in flow style."""

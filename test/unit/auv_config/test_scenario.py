@@ -35,6 +35,7 @@ def _with(base: dict | None = None, **changes: object) -> dict:
     return data
 
 
+@pytest.mark.slow
 def test_every_shipped_scenario_loads_in_every_sea() -> None:
     for name in list_scenarios():
         for sea in ('calm', 'current', 'waves', 'current+waves'):
@@ -93,6 +94,7 @@ def test_limits_of_the_wrong_sign_are_rejected(tmp_path: Path, monkeypatch: pyte
         load_scenario(str(_write(tmp_path, _with())))
 
 
+@pytest.mark.slow
 def test_cli_bad_input_exits_2_and_starts_nothing(tmp_path: Path) -> None:
     bag = tmp_path / 'bag'
     out = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'run', 'turning_circle', '--sea', 'storm',

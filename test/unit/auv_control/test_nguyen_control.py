@@ -146,6 +146,7 @@ def _pitch_rates(t: float, theta: float, q: float, mass: float) -> tuple[float, 
     return q, (K_M * math.cos(theta) * mass + d + f2) / A2_TRUE[8]
 
 
+@pytest.mark.slow
 def test_pitch_closed_loop_tracks_with_bounded_estimates() -> None:
     """2000 s on the exact 1-DOF pitch model (RK4, the mass held over each period) with noise on
     θ, q, u, w, the default gains and a faster adaptation of the restoring terms (P₂,₇ = P₂,₈ =

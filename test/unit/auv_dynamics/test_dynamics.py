@@ -137,6 +137,7 @@ def _steady_turn(vehicle, stations: int, rudder_deg: float = 30.0, n: float = 12
     return x[0], x[1], x[5]
 
 
+@pytest.mark.slow
 def test_three_cross_flow_stations_suffice_for_steady_turns() -> None:
     """The default 3-point quadrature of the cross-flow integral (Healey & Lienard eq. (2))
     matches 24 points in a hard turn, where the cross-flow drag itself is a ~15 % effect."""

@@ -88,6 +88,7 @@ def test_constant_current_velocity() -> None:
     assert e == pytest.approx(0.5 * math.sin(math.radians(25)))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize('dt', [0.01, 0.1])
 def test_gauss_markov_stationary_sigma_independent_of_step(dt: float) -> None:
     params = CurrentParams(speed=0.5, alpha=0.0, beta=0.0, random=True, speed_sigma=0.05,

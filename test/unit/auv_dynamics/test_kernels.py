@@ -65,6 +65,7 @@ def interpreted_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, np.n
         return {sea: runs[sea] for sea in SEAS}
 
 
+@pytest.mark.slow
 @compiled_only
 @pytest.mark.parametrize('sea', SEAS)
 def test_compiled_run_equals_the_interpreted_one(sea: str, interpreted_runs: dict[str, np.ndarray]) -> None:
@@ -162,6 +163,7 @@ def test_interpreted_kernel_equals_the_compiled_one() -> None:
         assert dynamics.derivatives(x, delta, current, tau) == tuple(out.tolist())
 
 
+@pytest.mark.slow
 def test_loading_a_scenario_does_not_start_numba() -> None:
     """Every node of a graph loads its scenario (the vehicle check evaluates ẋ): that runs the
     kernel interpreted, so only the plant's process pays numba's start-up."""

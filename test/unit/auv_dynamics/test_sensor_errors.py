@@ -67,6 +67,7 @@ def test_a_gauss_markov_bias_has_its_steady_sigma_and_correlation_time() -> None
     assert abs(rho - math.exp(-1.0)) < 0.05
 
 
+@pytest.mark.slow
 def test_a_random_walk_grows_with_the_square_root_of_time() -> None:
     period, q, n = 0.1, 0.01, 1000
     walks = np.array([_samples(ErrorModel(walk=q), n, period, seed=s) for s in range(600)])
@@ -111,6 +112,7 @@ def test_a_dvl_misalignment_rotates_the_velocity_it_sees() -> None:
     assert abs(np.std(angles) / 0.01 - 1.0) < 0.1
 
 
+@pytest.mark.slow
 def test_random_dropouts_take_the_fraction_of_time_their_rate_and_duration_give() -> None:
     rate, duration = 0.01, 5.0
     dvl = Dvl(DvlSpec(rate=5.0, dropout_rate=rate, dropout_duration=duration), np.random.default_rng(2), ENV)

@@ -134,6 +134,7 @@ def horizontal_error(run: Run) -> np.ndarray:
     return np.hypot(*(run.estimate[:, 6:8] - run.truth[:, 0:2]).T)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(('fix_every', 'turn_rate'), [(40, 0.0), (0, 0.0), (0, 0.03)],
                          ids=['usbl_every_2s', 'dvl_only', 'dvl_only_turning'])
 def test_position_nees_is_consistent_over_monte_carlo_runs(fix_every: int, turn_rate: float) -> None:
@@ -189,6 +190,7 @@ def test_dvl_dropout_is_bridged_by_the_imu() -> None:
     assert run.ekf.status()['rejected_dvl'] == '0'
 
 
+@pytest.mark.slow
 def test_dvl_dropout_covariance_is_consistent() -> None:
     """M = 40 runs losing bottom lock at 20 s: at 50 s, 30 s into the dropout, the average NEES of
     the velocity (the IMU's accelerometer and tilt noise integrated) and of the horizontal position
@@ -292,6 +294,7 @@ def test_interface() -> None:
     assert status['fixes_gps'] == '0'
 
 
+@pytest.mark.slow
 def test_a_compass_deviation_is_learnt_on_a_turn_with_fixes_and_bounded_without() -> None:
     """A one-cycle deviation δψ = B sin ψ + C cos ψ (B, C = 1.5°, -1°; prior 1.5° each): circling
     at 3°/s with USBL fixes, the filter separates B and C (within 0.5°); without fixes they stay
