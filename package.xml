@@ -20,6 +20,7 @@
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-zstandard</exec_depend>
   <!-- from PyPI (rosdep keys exist only for some): the compiled plant kernels, campaigns -->
   <exec_depend>python3-numba</exec_depend>
   <exec_depend>python3-distributed</exec_depend>

@@ -22,6 +22,7 @@ from auv_analysis.figure_kit import Plot, Run, finish
 from auv_analysis.route_metrics import cross_track_series
 from auv_guidance.waypoint_switcher import SwitchRule
 from auv_msgs_py.joints import Quantity
+from auv_msgs_py.state import HORIZONTAL, View
 from auv_msgs_py.types import MODE_NAMES, SlidingState
 
 
@@ -35,10 +36,11 @@ def _trajectory(fig: Figure, runs: Sequence[Run]) -> str | None:
             ax.plot(e, n, 'ko', ms=4)
             _waypoint_circles(ax, rec.route, an.recorded.get('switching', {}))
         if rec.truth is not None:
-            ax.plot(rec.truth.values[:, 7], rec.truth.values[:, 6], lw=1.2, label=f'{label} truth')
+            ax.plot(rec.truth.values[:, View.EAST], rec.truth.values[:, View.NORTH], lw=1.2, label=f'{label} truth')
             drawn = True
         if rec.nav is not None and len(runs) == 1:
-            ax.plot(rec.nav.values[:, 7], rec.nav.values[:, 6], lw=0.8, ls=':', label=f'{label} estimate')
+            ax.plot(rec.nav.values[:, View.EAST], rec.nav.values[:, View.NORTH], lw=0.8, ls=':',
+                    label=f'{label} estimate')
     if not drawn:
         return 'needs /truth/odom'
     ax.set_aspect('equal', adjustable='datalim')
@@ -165,9 +167,9 @@ def _navigation(fig: Figure, runs: Sequence[Run]) -> str | None:
         if rec.truth is None or rec.nav is None:
             continue
         stamps, ti, ni = np.intersect1d(rec.truth.t, rec.nav.t, return_indices=True)
-        d = rec.nav.values[ni, 6:8] - rec.truth.values[ti, 6:8]
+        d = rec.nav.values[ni, HORIZONTAL] - rec.truth.values[ti, HORIZONTAL]
         ax.plot(stamps, np.hypot(d[:, 0], d[:, 1]), lw=1.0, label=f'{label} horizontal')
-        ax.plot(stamps, np.abs(rec.nav.values[ni, 8] - rec.truth.values[ti, 8]), lw=0.8, ls=':',
+        ax.plot(stamps, np.abs(rec.nav.values[ni, View.DOWN] - rec.truth.values[ti, View.DOWN]), lw=0.8, ls=':',
                 label=f'{label} depth')
         drawn = True
     if not drawn:
@@ -179,9 +181,11 @@ def _navigation(fig: Figure, runs: Sequence[Run]) -> str | None:
 FIGURES: dict[str, tuple[Plot, str]] = {
     'trajectory': (_trajectory, 'Gao Figs 4, 7, 10'),
     'cross_track_error': (_cross_track, 'Gao Figs 5, 8, 11'),
-    'heading_actuators': (_plane_and_angle('heading', 11, 'yaw ψ', 'Heading actuators and yaw'), 'Gao Figs 6, 9, 12'),
+    'heading_actuators': (_plane_and_angle('heading', View.YAW, 'yaw ψ', 'Heading actuators and yaw'),
+                          'Gao Figs 6, 9, 12'),
     'depth': (_depth, 'Gao Figs 13, 16'),
-    'depth_actuators': (_plane_and_angle('depth', 10, 'pitch θ', 'Depth actuators and pitch'), 'Gao Figs 14, 17'),
+    'depth_actuators': (_plane_and_angle('depth', View.PITCH, 'pitch θ', 'Depth actuators and pitch'),
+                        'Gao Figs 14, 17'),
     'sliding_surface': (_sliding, 'Gao Figs 15, 18'),
     'navigation_error': (_navigation, 'estimate against truth'),
     **guo_figures.FIGURES,

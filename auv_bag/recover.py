@@ -35,9 +35,14 @@ from mcap.reader import make_reader
 from mcap.records import Attachment, Channel, Chunk, Header, McapRecord, Message, Metadata, Schema
 from mcap.stream_reader import breakup_chunk
 from mcap.writer import MCAP0_MAGIC, Writer
+from zstandard import ZstdError
 
 from auv_bag.errors import BagRecoveryError
 from auv_bag.writer import CUSTOM_METADATA, ROSBAG2_METADATA, McapOutput, TopicInfo, bag_info, write_metadata_yaml
+
+#: what a damaged record raises: a chunk that fails its CRC (a ValueError) or will not decompress
+#: (zstd; lz4 raises RuntimeError), a record cut short or malformed
+_DAMAGE = (McapError, ValueError, ZstdError, RuntimeError, struct.error, EOFError)
 
 BagState = Literal['ok', 'damaged', 'missing']
 _PREFIX = struct.Struct('<BQ')   # record opcode, body length
@@ -172,7 +177,7 @@ class _Scan:
             opcode, body = frame
             try:
                 records = _decode(opcode, body)
-            except Exception:  # a chunk that fails its CRC or will not decompress, a malformed record
+            except _DAMAGE:
                 return
             self.good_end += _PREFIX.size + len(body)
             yield from records

@@ -149,7 +149,7 @@ class _WriteThrough:
         return size
 
     def tell(self) -> int:
-        """Bytes written so far."""
+        """Bytes written so far (mcap's Writer asks for its record offsets)."""
         return self._position
 
     def flush(self) -> None:

@@ -89,7 +89,7 @@ def run_campaign(spec: CampaignSpec, out: Path, *, scheduler: str | None = None,
             run = futures.pop(future)
             try:
                 row = future.result()
-            except Exception as exc:   # a lost worker fails this run, not the campaign
+            except Exception as exc:   # a lost worker, whatever it raised, fails this run, not the campaign
                 row = _failed_row(run, spec.name, exc)
             store.add(row)
             flown += 1

@@ -68,7 +68,7 @@ def execute(run: RunSpec, campaign: str) -> dict[str, Any]:
                        if np.any(g['mode'] == MODE_NAMES.index(Mode.TRACK)) else None)
             row.update(metrics_row(headless_metrics(res, scenario), tracked, gnc.route.route, res.limiter,
                                    scenario.vehicle.actuator_names))
-    except Exception as exc:   # a run's failure is a row, not the campaign's end
+    except Exception as exc:   # a run's failure, whatever the law raised, is a row, not the campaign's end
         row.update(outcome='failed', reason=f'{type(exc).__name__}: {exc}', traceback=traceback.format_exc(),
                    wall_time=time.monotonic() - start)
     return row

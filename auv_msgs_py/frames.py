@@ -103,7 +103,8 @@ def attitude_through_quaternion(phi: float, theta: float, psi: float) -> Vec3:
 def wire_state(x: Sequence[float]) -> list[float]:
     """A 12-state [u v w p q r N E D φ θ ψ] as the receiver of its Odometry message sees it (the
     attitude through the quaternion; the other fields cross exactly)."""
-    return [*x[:9], *attitude_through_quaternion(x[9], x[10], x[11])]
+    *rest, roll, pitch, yaw = x
+    return [*rest, *attitude_through_quaternion(roll, pitch, yaw)]
 
 
 #: the pose perturbation in ENU/FLU (x y z roll pitch yaw) as signed components of the NED/FRD one

@@ -64,8 +64,9 @@ def odometry_cdr(t_ns: int, x: Sequence[float], child_frame: str = frames.BASE_F
                  frame: str = frames.MAP_FRAME, covariance: Sequence[float] | None = None) -> bytes:
     """Odometry of the 12-state x = [u v w p q r N E D φ θ ψ] (NED/FRD) in ENU/FLU, serialized;
     ``covariance`` the pose's in NED/FRD order [N E D φ θ ψ] (zero if None), the twist's zero."""
-    pose = (*frames.ned_to_enu((x[6], x[7], x[8])), *frames.attitude_ned_to_quaternion_enu(x[9], x[10], x[11]))
-    twist = (*frames.frd_to_flu((x[0], x[1], x[2])), *frames.frd_to_flu((x[3], x[4], x[5])))
+    u, v, w, p, q, r, north, east, down, roll, pitch, yaw = x
+    pose = (*frames.ned_to_enu((north, east, down)), *frames.attitude_ned_to_quaternion_enu(roll, pitch, yaw))
+    twist = (*frames.frd_to_flu((u, v, w)), *frames.frd_to_flu((p, q, r)))
     pose_cov = _ZERO36 if covariance is None else frames.pose_covariance_ned_to_enu(covariance)
     return (cdr.Writer().header(t_ns, frame).string(child_frame)
             .doubles(pose).doubles(pose_cov).doubles(twist).doubles(_ZERO36)

@@ -21,6 +21,7 @@ from typing import Any
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy._rclpy_pybind11 import InvalidHandle, RCLError
 from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
 from rclpy.duration import Duration
@@ -175,7 +176,7 @@ class ScenarioNode(Node):
                 break
             try:
                 pub.wait_for_all_acked(Duration(seconds=left))
-            except Exception:
+            except (RCLError, InvalidHandle):   # the context is already down
                 break
 
 
