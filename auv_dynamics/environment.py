@@ -16,6 +16,7 @@ from auv_dynamics.disturbance import disturbance_body
 from auv_dynamics.jit import njit
 from auv_dynamics.kinematics import compiled_rotation_matrix
 from auv_dynamics.wave_loads import hull_forcing
+from auv_msgs_py.state import View
 
 #: the water's velocity (NED, m/s), the external load [X Y Z K M N] (body, N and N·m) and the
 #: hull's wetted fraction
@@ -23,6 +24,9 @@ Environment = tuple[float, float, float, float, float, float, float, float, floa
 #: what the kernel takes for no waves (``WaveField.components`` with no component, no hull) and no disturbance
 NO_WAVES = np.zeros((7, 0))
 NOTHING = np.zeros(0)
+#: the view's entries the kernel reads, as plain ints (constants to numba)
+_U, _V, _W, _NORTH, _EAST, _DOWN, _ROLL, _PITCH, _YAW = map(int, (View.U, View.V, View.W, View.NORTH, View.EAST,
+                                                                    View.DOWN, View.ROLL, View.PITCH, View.YAW))
 
 
 @njit
@@ -31,15 +35,15 @@ def water_and_load(view: np.ndarray, t: float, current: tuple[float, float, floa
     """The environment at the 6-DOF ``view`` at time t: the current ``current`` (NED), the sea of
     ``components`` acting on ``hull`` (``WaveField.components``, ``HullInWaves.params``) and the
     disturbance ``disturbance`` (``Disturbance.array``)."""
-    rot = compiled_rotation_matrix(view[9], view[10], view[11])
+    rot = compiled_rotation_matrix(view[_ROLL], view[_PITCH], view[_YAW])
     wn, we, wd = current
     x = y = z = k = m = n = 0.0
     wetted = 1.0
     if components.shape[1] > 0:
-        u, v, w = view[0], view[1], view[2]
+        u, v, w = view[_U], view[_V], view[_W]
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot
-        f = hull_forcing(view[6], view[7], view[8], rot, r00 * u + r01 * v + r02 * w, r10 * u + r11 * v + r12 * w,
-                         r20 * u + r21 * v + r22 * w, t, components, hull)
+        f = hull_forcing(view[_NORTH], view[_EAST], view[_DOWN], rot, r00 * u + r01 * v + r02 * w,
+                         r10 * u + r11 * v + r12 * w, r20 * u + r21 * v + r22 * w, t, components, hull)
         wn, we, wd = current[0] + f[0], current[1] + f[1], current[2] + f[2]
         x, y, z, k, m, n, wetted = f[3], f[4], f[5], f[6], f[7], f[8], f[9]
     if disturbance.size > 0:

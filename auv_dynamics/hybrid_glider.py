@@ -131,6 +131,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from enum import IntEnum
 
 import numpy as np
 
@@ -138,6 +139,7 @@ from auv_dynamics.design import GliderDesign
 from auv_dynamics.dynamics import Dynamics, Forcing
 from auv_dynamics.vehicle import VehicleParams
 from auv_msgs_py.joints import ActuatorKind, Quantity
+from auv_msgs_py.state import View
 
 #: dimensional coefficients (SI, Fossen's signs) read from the vehicle data's ``hydrodynamics``
 HYDRO_KEYS: tuple[str, ...] = ('Xudot', 'Zwdot', 'Zqdot', 'Mwdot', 'Mqdot', 'Xuu', 'Zww', 'Mqq',
@@ -156,19 +158,23 @@ REQUIRED_DATA: dict[str, tuple[str, ...]] = {
     'moving_mass': MOVING_MASS_KEYS,
 }
 
-#: the state [u w q N D θ] (``auv_dynamics.models.StateLayout`` names)
-STATE_NAMES: tuple[str, ...] = ('u', 'w', 'q', 'north', 'down', 'pitch')
+
+class State(IntEnum):
+    """Index of each entry of the state [u w q N D θ], named as the entry of the 6-DOF view it is
+    (``auv_msgs_py.state.View``); the view's v, p, r, E, φ and ψ are zero."""
+
+    U = 0        # surge velocity, m/s
+    W = 1        # heave velocity, m/s
+    Q = 2        # pitch rate, rad/s
+    NORTH = 3    # m
+    DOWN = 4     # depth, m
+    PITCH = 5    # θ, rad
 
 
 def view(x: Sequence[float]) -> list[float]:
     """The 6-DOF view [u v w p q r N E D φ θ ψ] of a state (or of its derivative)."""
     u, w, q, north, down, theta = x
     return [u, 0.0, w, 0.0, q, 0.0, north, 0.0, down, 0.0, theta, 0.0]
-
-
-def from_view(six_dof: Sequence[float]) -> list[float]:
-    """The state of a 6-DOF view (its v, p, r, E, φ and ψ dropped)."""
-    return [six_dof[0], six_dof[2], six_dof[4], six_dof[6], six_dof[8], six_dof[10]]
 
 
 @dataclass(frozen=True)
@@ -291,8 +297,9 @@ def added_mass(params: VehicleParams) -> np.ndarray:
     (the wave loads' diffraction part; sway, roll and yaw are outside the model)."""
     c = Coefficients.of(params)
     a = np.zeros((6, 6))
-    a[0, 0], a[2, 2], a[4, 4] = -c.x_udot, -c.z_wdot, -c.m_qdot
-    a[2, 4], a[4, 2] = -c.z_qdot, -c.m_wdot
+    u, w, q = View.U, View.W, View.Q
+    a[u, u], a[w, w], a[q, q] = -c.x_udot, -c.z_wdot, -c.m_qdot
+    a[w, q], a[q, w] = -c.z_qdot, -c.m_wdot
     return a
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from enum import IntEnum
 
 import numpy as np
 
@@ -18,16 +19,14 @@ from auv_dynamics import hybrid_glider, nps_auv2, planar_twin_thruster
 from auv_dynamics.dynamics import Dynamics
 from auv_dynamics.vehicle import VehicleParams
 from auv_msgs_py.joints import QUANTITIES, ActuatorKind, Quantity
-
-#: the contract's 6-DOF view of any state: [u v w p q r N E D φ θ ψ] (ν FRD, η NED)
-VIEW = ('u', 'v', 'w', 'p', 'q', 'r', 'north', 'east', 'down', 'roll', 'pitch', 'yaw')
+from auv_msgs_py.state import NAMES, SIZE, View
 
 
 @dataclass(frozen=True)
 class StateLayout:
     """A model's state vector: its names, and the map from a state (or its time derivative,
-    the map is linear) to the 6-DOF view ``VIEW`` and back from a view (initial conditions).
-    ``None`` maps mean the state *is* the view (a 6-DOF model)."""
+    the map is linear) to the contract's 6-DOF view (``auv_msgs_py.state``) and back from a view
+    (initial conditions). ``None`` maps mean the state *is* the view (a 6-DOF model)."""
 
     names: tuple[str, ...]
     view: Callable[[Sequence[float]], Sequence[float]] | None = None
@@ -41,8 +40,27 @@ class StateLayout:
         """The state of a 6-DOF view."""
         return list(view) if self.from_view is None else self.from_view(view)
 
+    @classmethod
+    def of(cls, state: type[IntEnum], view: Callable[[Sequence[float]], Sequence[float]]) -> StateLayout:
+        """The layout of a state made of some of the view's entries, each member of ``state`` named
+        as the ``auv_msgs_py.state.View`` member it is: the names, ``view`` and the map back (the
+        view's other entries dropped). ValueError unless ``view`` puts every entry where its name
+        says and zeros elsewhere."""
+        in_view = tuple(View[m.name] for m in state)
+        probe = [float(m + 1) for m in state]
+        placed = [0.0] * SIZE
+        for i, value in zip(in_view, probe, strict=True):
+            placed[i] = value
+        if list(view(probe)) != placed:
+            raise ValueError(f'{state.__qualname__}: the view map does not follow the names {[m.name for m in state]}')
 
-SIX_DOF = StateLayout(VIEW)
+        def from_view(six_dof: Sequence[float]) -> list[float]:
+            return [six_dof[i] for i in in_view]
+
+        return cls(tuple(m.name.lower() for m in state), view, from_view)
+
+
+SIX_DOF = StateLayout(NAMES)
 
 
 @dataclass(frozen=True)
@@ -90,7 +108,7 @@ MODELS: dict[str, ModelClass] = {
         required_data=planar_twin_thruster.REQUIRED_DATA,
         optional_data=planar_twin_thruster.OPTIONAL_DATA,
         make_dynamics=planar_twin_thruster.make_dynamics,
-        state=StateLayout(planar_twin_thruster.STATE_NAMES, planar_twin_thruster.view, planar_twin_thruster.from_view),
+        state=StateLayout.of(planar_twin_thruster.State, planar_twin_thruster.view),
         design={'thrust_yaw': planar_twin_thruster.thrust_yaw_design, 'planar': planar_twin_thruster.planar_design},
         added_mass=planar_twin_thruster.added_mass,
     ),
@@ -99,7 +117,7 @@ MODELS: dict[str, ModelClass] = {
         actuators=hybrid_glider.ACTUATORS,
         required_data=hybrid_glider.REQUIRED_DATA,
         make_dynamics=hybrid_glider.make_dynamics,
-        state=StateLayout(hybrid_glider.STATE_NAMES, hybrid_glider.view, hybrid_glider.from_view),
+        state=StateLayout.of(hybrid_glider.State, hybrid_glider.view),
         design={'glider': hybrid_glider.glider_design},
         added_mass=hybrid_glider.added_mass,
     ),

@@ -53,6 +53,7 @@ from auv_dynamics.jit import njit
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.wave_loads import BROACH_WETTED
 from auv_msgs_py.joints import ActuatorKind, Quantity
+from auv_msgs_py.state import View
 
 #: Non-dimensional derivatives the model needs from the vehicle data's ``hydrodynamics``.
 HYDRO_KEYS: tuple[str, ...] = (
@@ -78,6 +79,10 @@ REQUIRED_DATA: dict[str, tuple[str, ...]] = {
     'cross_flow': CROSS_FLOW_KEYS,
     'propulsion': PROPULSION_KEYS,
 }
+
+#: the 6-DOF view's entries (the state, its derivative, M's rows and columns in ν), as plain ints:
+#: numba takes them as constants, and the interpreter indexes with an exact int fastest
+_U, _V, _W, _P, _Q, _R, _NORTH, _EAST, _DOWN, _ROLL, _PITCH, _YAW = (int(m) for m in View)
 
 _EPS_U_MIN = 0.1  # m/s, floor on |u| inside the thrust-loading factor ε
 #: m/s through the water below which the rotating-arm derivatives fade out (see the module docstring)
@@ -120,12 +125,12 @@ def added_mass(params: VehicleParams) -> np.ndarray:
     rb = params.rigid_body
     h = params.data['hydrodynamics']
     a = np.zeros((6, 6))
-    a[0, 0] = h['Xudot']
-    a[1, 1], a[1, 3], a[1, 5] = h['Yvdot'], h['Ypdot'], h['Yrdot']
-    a[2, 2], a[2, 4] = h['Zwdot'], h['Zqdot']
-    a[3, 1], a[3, 3], a[3, 5] = h['Kvdot'], h['Kpdot'], h['Krdot']
-    a[4, 2], a[4, 4] = h['Mwdot'], h['Mqdot']
-    a[5, 1], a[5, 3], a[5, 5] = h['Nvdot'], h['Npdot'], h['Nrdot']
+    a[_U, _U] = h['Xudot']
+    a[_V, _V], a[_V, _P], a[_V, _R] = h['Yvdot'], h['Ypdot'], h['Yrdot']
+    a[_W, _W], a[_W, _Q] = h['Zwdot'], h['Zqdot']
+    a[_P, _V], a[_P, _P], a[_P, _R] = h['Kvdot'], h['Kpdot'], h['Krdot']
+    a[_Q, _W], a[_Q, _Q] = h['Mwdot'], h['Mqdot']
+    a[_R, _V], a[_R, _P], a[_R, _R] = h['Nvdot'], h['Npdot'], h['Nrdot']
     L = rb.length
     t_inv = np.diag([1.0, 1.0, 1.0, L, L, L])
     return -0.5 * rb.rho * L**3 * (t_inv @ a @ t_inv)
@@ -159,7 +164,7 @@ def diving_derivatives(params: VehicleParams) -> DivingDerivatives:
     h = params.data['hydrodynamics']
     r2, r3, r4 = (0.5 * rb.rho * rb.length**k for k in (2, 3, 4))
     return DivingDerivatives(
-        inertia=mass_matrix(params)[np.ix_((2, 4), (2, 4))],
+        inertia=mass_matrix(params)[np.ix_((_W, _Q), (_W, _Q))],
         z_w=r2 * h['Zw'], z_q=rb.mass + r3 * h['Zq'], m_w=r3 * h['Muw'], m_q=r4 * h['Muq'],
         m_theta=-(rb.r_g[2] * rb.weight - rb.r_b[2] * rb.buoyancy),
         z_delta=r2 * h['Zds'], m_delta=r3 * h['Mds'],
@@ -281,8 +286,8 @@ def forcing(delta: np.ndarray, env: Environment, c: np.ndarray) -> Forcing:
 def rhs(x: np.ndarray, f: Forcing, c: np.ndarray, out: np.ndarray) -> None:
     """ẋ at state x = [u v w p q r N E D φ θ ψ] (ν absolute, FRD; η in NED) under the step's
     ``forcing`` f, written to ``out``."""
-    u, v, w, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
-    phi, theta, psi = x[9], x[10], x[11]
+    u, v, w, p, q, r = x[_U], x[_V], x[_W], x[_P], x[_Q], x[_R]
+    phi, theta, psi = x[_ROLL], x[_PITCH], x[_YAW]
     (cn, ce, cd, t0, t1, t2, t3, t4, t5, kn, sign_n,
      xa_ur, xa_uq, xa_uv, xa_uw, xa_uu, xe_uq, xe_uw, xe_uu, x_thrust,
      ya_uu, za_uu, ze_uu, ka_uu, ma_uu, me_uu, na_uu) = f
@@ -368,22 +373,22 @@ def rhs(x: np.ndarray, f: Forcing, c: np.ndarray, out: np.ndarray) -> None:
         fk -= lost * (c[RK_PQ] * pq + c[RK_QR] * qr)
         fm -= lost * (c[RM_PP] * pp + c[RM_RR] * rr + c[RM_PR] * pr_)
         fn -= lost * (c[RN_PQ] * pq + c[RN_QR] * qr)
-    # ν̇ = M⁻¹ f - ω × ν_c
+    # ν̇ = M⁻¹ f - ω × ν_c (M⁻¹'s row i is ν̇'s entry i, the view's first six)
     mi = c[M_INV:CROSS_FLOW_NODES]
     for i in range(6):
         k = 6 * i
         out[i] = mi[k] * fx + mi[k + 1] * fy + mi[k + 2] * fz + mi[k + 3] * fk + mi[k + 4] * fm + mi[k + 5] * fn
-    out[0] -= q * wc - r * vc
-    out[1] -= r * uc - p * wc
-    out[2] -= p * vc - q * uc
+    out[_U] -= q * wc - r * vc
+    out[_V] -= r * uc - p * wc
+    out[_W] -= p * vc - q * uc
     # η̇ = J(η) ν (Fossen eqs. (2.18), (2.41))
     tq = math.tan(theta)
-    out[6] = r00 * u + r01 * v + r02 * w
-    out[7] = r10 * u + r11 * v + r12 * w
-    out[8] = r20 * u + r21 * v + r22 * w
-    out[9] = p + (q * sphi + r * cphi) * tq
-    out[10] = q * cphi - r * sphi
-    out[11] = (q * sphi + r * cphi) / cth
+    out[_NORTH] = r00 * u + r01 * v + r02 * w
+    out[_EAST] = r10 * u + r11 * v + r12 * w
+    out[_DOWN] = r20 * u + r21 * v + r22 * w
+    out[_ROLL] = p + (q * sphi + r * cphi) * tq
+    out[_PITCH] = q * cphi - r * sphi
+    out[_YAW] = (q * sphi + r * cphi) / cth
 
 
 @njit

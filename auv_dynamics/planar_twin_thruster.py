@@ -140,6 +140,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from enum import IntEnum
 
 import numpy as np
 
@@ -169,20 +170,23 @@ REQUIRED_DATA: dict[str, tuple[str, ...]] = {'hydrodynamics': HYDRO_KEYS, 'thrus
 OPTIONAL_DATA: dict[str, Mapping[str, float]] = {'hydrodynamics': {'Xu': 0.0, 'Yv': 0.0, 'Nr': 0.0}}
 
 
-#: the state [u v r N E D ψ] (``auv_dynamics.models.StateLayout`` names): heave, roll and pitch
-#: are zero in the 6-DOF view, the depth a constant
-STATE_NAMES: tuple[str, ...] = ('u', 'v', 'r', 'north', 'east', 'down', 'yaw')
+class State(IntEnum):
+    """Index of each entry of the state [u v r N E D ψ], named as the entry of the 6-DOF view it is
+    (``auv_msgs_py.state.View``); the view's w, p, q, φ and θ are zero, the depth a constant."""
+
+    U = 0        # surge velocity, m/s
+    V = 1        # sway velocity, m/s
+    R = 2        # yaw rate, rad/s
+    NORTH = 3    # m
+    EAST = 4     # m
+    DOWN = 5     # depth, m (held)
+    YAW = 6      # ψ, rad
 
 
 def view(x: Sequence[float]) -> list[float]:
     """The 6-DOF view [u v w p q r N E D φ θ ψ] of a state (or of its derivative)."""
     u, v, r, north, east, down, psi = x
     return [u, v, 0.0, 0.0, 0.0, r, north, east, down, 0.0, 0.0, psi]
-
-
-def from_view(six_dof: Sequence[float]) -> list[float]:
-    """The state of a 6-DOF view (its w, p, q, φ, θ dropped)."""
-    return [six_dof[0], six_dof[1], six_dof[5], six_dof[6], six_dof[7], six_dof[8], six_dof[11]]
 
 
 def planar_design(params: VehicleParams) -> PlanarDesign:

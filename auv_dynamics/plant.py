@@ -46,9 +46,12 @@ from auv_dynamics.models import model_class
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.wave_loads import BROACH_WETTED, HullInWaves
 from auv_dynamics.waves import WaveField
+from auv_msgs_py.state import View
 
 _ZERO3 = (0.0, 0.0, 0.0)
 _ZERO6 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+_NORTH, _EAST, _DOWN, _ROLL, _PITCH, _YAW = map(int, (View.NORTH, View.EAST, View.DOWN, View.ROLL, View.PITCH,
+                                                   View.YAW))
 
 
 @dataclass(frozen=True)
@@ -126,14 +129,14 @@ class Plant:
     def rotation(self) -> Matrix3:
         """R_b^n at the current attitude."""
         x = self.view()
-        return rotation_matrix(x[9], x[10], x[11])
+        return rotation_matrix(x[_ROLL], x[_PITCH], x[_YAW])
 
     def wave_elevation(self) -> float:
         """Sea-surface elevation above the vehicle, m (0 in calm water)."""
         if self.waves is None:
             return 0.0
         x = self.view()
-        return self.waves.elevation(x[6], x[7], self.time)
+        return self.waves.elevation(x[_NORTH], x[_EAST], self.time)
 
     def _environment(self, x: Sequence[float] | np.ndarray, t: float) -> Environment:
         """The environment kernel's values (``auv_dynamics.environment``) at state x (a list, or
@@ -168,7 +171,7 @@ class Plant:
     def _broached(self, wetted: float) -> None:
         v = self.view()
         raise BroachError(f'broached at t = {self.time:.2f} s: the hull is {1.0 - wetted:.0%} out of the water '
-                          f'(depth {v[8]:.2f} m, sea surface {self.wave_elevation():+.2f} m)')
+                          f'(depth {v[_DOWN]:.2f} m, sea surface {self.wave_elevation():+.2f} m)')
 
     def advance(self, command: Sequence[float], steps: int) -> None:
         """Hold ``command`` (vehicle joint order) for ``steps`` integration steps."""

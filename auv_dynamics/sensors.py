@@ -40,9 +40,11 @@ import numpy as np
 from auv_dynamics.kinematics import Matrix3, rotation_matrix
 from auv_dynamics.noise import GaussianStream
 from auv_dynamics.sensor_errors import ErrorModel, ErrorProcess
+from auv_msgs_py.state import NU, POSITION, View
 from auv_msgs_py.types import DepthReading, DvlReading, FixReading, ImuReading, Reading
 
 ATMOSPHERE_PA = 101325.0
+_U, _V, _W, _DOWN, _ROLL, _PITCH, _YAW = map(int, (View.U, View.V, View.W, View.DOWN, View.ROLL, View.PITCH, View.YAW))
 NO_GLITCH = (math.inf, math.inf)
 #: a DVL ping without bottom lock
 NO_LOCK = DvlReading((0.0, 0.0, 0.0), valid=False)
@@ -197,16 +199,16 @@ class Imu:
     def read(self, body: Body) -> ImuReading:
         """Sample the body's 6-DOF view with its acceleration ν̇ and rotation R_b^n."""
         x = body.view()
-        u, v, w, p, q, r = x[0:6]
+        u, v, w, p, q, r = x[NU]
         a, (_, _, down) = body.view_derivatives(), body.rotation()
         g = self._g
-        ax = a[0] + q * w - r * v - down[0] * g
-        ay = a[1] + r * u - p * w - down[1] * g
-        az = a[2] + p * v - q * u - down[2] * g
-        psi = x[11]
+        ax = a[_U] + q * w - r * v - down[0] * g
+        ay = a[_V] + r * u - p * w - down[1] * g
+        az = a[_W] + p * v - q * u - down[2] * g
+        psi = x[_YAW]
         b, c = self.deviation
         (heading,) = self._heading.apply((psi + b * math.sin(psi) + c * math.cos(psi),))
-        return ImuReading((*self._attitude.apply((x[9], x[10])), heading), self._gyro.apply((p, q, r)),
+        return ImuReading((*self._attitude.apply((x[_ROLL], x[_PITCH])), heading), self._gyro.apply((p, q, r)),
                           self._accel.apply((ax, ay, az)))
 
 
@@ -244,10 +246,10 @@ class Dvl:
     def read(self, body: Body) -> DvlReading:
         """Sample the body's 6-DOF view (velocity through the mounting, C^T ν)."""
         x = body.view()
-        if not self.locked(x[8]):
+        if not self.locked(x[_DOWN]):
             return NO_LOCK
         m = self._mount
-        u, v, w = x[0], x[1], x[2]
+        u, v, w = x[_U], x[_V], x[_W]
         seen = (m[0][0] * u + m[1][0] * v + m[2][0] * w, m[0][1] * u + m[1][1] * v + m[2][1] * w,
                 m[0][2] * u + m[1][2] * v + m[2][2] * w)
         return DvlReading(velocity=self._velocity.apply(seen))  # type: ignore[arg-type]
@@ -263,14 +265,15 @@ class PressureDepth:
 
     def read(self, body: Body) -> DepthReading:
         """Sample the body's depth."""
-        return DepthReading(pressure=self._pressure.apply((ATMOSPHERE_PA + self._rho_g * body.view()[8],))[0])
+        return DepthReading(pressure=self._pressure.apply((ATMOSPHERE_PA + self._rho_g * body.view()[_DOWN],))[0])
 
 
 def _position_back(body: Body, latency: float) -> tuple[float, float, float]:
     """The body's NED position ``latency`` s ago, to first order: p - L R ν."""
     x, rot = body.view(), body.rotation()
-    u, v, w = x[0], x[1], x[2]
-    return tuple([x[6 + i] - latency * (rot[i][0] * u + rot[i][1] * v + rot[i][2] * w) for i in range(3)])  # type: ignore[return-value]
+    u, v, w = x[_U], x[_V], x[_W]
+    return tuple([c - latency * (row[0] * u + row[1] * v + row[2] * w)  # type: ignore[return-value]
+                  for c, row in zip(x[POSITION], rot, strict=True)])
 
 
 class Usbl:
@@ -304,7 +307,7 @@ class Gps:
     def read(self, body: Body) -> FixReading:
         """A fix at the surface, else none."""
         s = self.spec
-        if body.view()[8] > s.max_depth:
+        if body.view()[_DOWN] > s.max_depth:
             return NO_FIX
         p = _position_back(body, s.latency)
         return FixReading(tuple([c + s.sigma * n for c, n in zip(p, self._noise.take(3), strict=True)]), s.sigma)  # type: ignore[arg-type]

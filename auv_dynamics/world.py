@@ -23,6 +23,7 @@ from auv_dynamics.plant import InitialState, Plant
 from auv_dynamics.sensors import Environment, SensorSpec, glitched, make_sensor
 from auv_dynamics.vehicle import VehicleParams
 from auv_dynamics.waves import WaveField, WaveParams
+from auv_msgs_py.state import View
 from auv_msgs_py.types import Obstacle, Reading
 
 #: sensor name → its reading at one control step (None where not due); ``obstacles``: the
@@ -30,6 +31,7 @@ from auv_msgs_py.types import Obstacle, Reading
 SensorSample = dict[str, Reading | tuple[Obstacle, ...] | None]
 #: the obstacle sensor's name among the readings
 OBSTACLES = 'obstacles'
+_NORTH, _EAST = int(View.NORTH), int(View.EAST)
 
 
 @dataclass(frozen=True)
@@ -102,7 +104,7 @@ class World:
             out[spec.kind] = reading
         if self.obstacle_sensor is not None:   # every step: what the avoidance sees
             x = self.plant.view()
-            out[OBSTACLES] = self.obstacle_sensor.sense(self.obstacles_at(t), x[6], x[7])
+            out[OBSTACLES] = self.obstacle_sensor.sense(self.obstacles_at(t), x[_NORTH], x[_EAST])
         return out
 
     def obstacles_at(self, t: float) -> tuple[Obstacle, ...]:
