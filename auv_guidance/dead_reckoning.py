@@ -29,7 +29,14 @@ from typing import Any
 
 from auv_dynamics.kinematics import rotation_matrix
 from auv_dynamics.sensors import ATMOSPHERE_PA
+from auv_guidance.pose_covariance import POSE_SIZE, pose_cell
+from auv_msgs_py.state import View
 from auv_msgs_py.types import DepthReading, DvlReading, ImuReading
+
+#: the diagonal of the pose covariance: horizontal position, depth, attitude
+_HORIZONTAL_CELLS = tuple(pose_cell(m, m) for m in (View.NORTH, View.EAST))
+_DEPTH_CELL = pose_cell(View.DOWN, View.DOWN)
+_ATTITUDE_CELLS = tuple(pose_cell(m, m) for m in (View.ROLL, View.PITCH, View.YAW))
 
 
 @dataclass(frozen=True)
@@ -109,9 +116,11 @@ class DeadReckoning:
 
     def covariance(self) -> Sequence[float]:
         """6×6 pose covariance (row-major, NED/FRD order N E D φ θ ψ)."""
-        cov = [0.0] * 36
+        cov = [0.0] * POSE_SIZE**2
         var = self.sigma**2
-        cov[0] = cov[7] = var
-        cov[14] = 0.01  # depth from pressure, ~0.1 m
-        cov[21] = cov[28] = cov[35] = 0.002**2
+        for cell in _HORIZONTAL_CELLS:
+            cov[cell] = var
+        cov[_DEPTH_CELL] = 0.01  # depth from pressure, ~0.1 m
+        for cell in _ATTITUDE_CELLS:
+            cov[cell] = 0.002**2
         return cov

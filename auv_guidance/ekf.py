@@ -81,6 +81,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from enum import IntEnum
 from typing import Any
 
 import numpy as np
@@ -88,6 +89,8 @@ from scipy.stats import chi2
 
 from auv_dynamics.kinematics import rotation_matrix
 from auv_dynamics.sensors import ATMOSPHERE_PA
+from auv_guidance.pose_covariance import POSE_SIZE, pose_index
+from auv_msgs_py.state import View
 from auv_msgs_py.types import DepthReading, DvlReading, FixReading, ImuReading
 
 #: the absolute-position aids the filter can read
@@ -95,7 +98,33 @@ AIDS = ('usbl', 'gps')
 #: 1σ of the velocity until the first DVL reading, m/s
 INITIAL_VELOCITY_SIGMA = 0.5
 _TAU = 2.0 * math.pi
-_N = 12  # state dimension
+
+
+class State(IntEnum):
+    """Index of each entry of the filter's state x̂ (module docstring), and of P's, F's and Q's rows
+    and columns."""
+
+    NORTH = 0          # m
+    EAST = 1           # m
+    DOWN = 2           # m
+    U = 3              # m/s, body, over ground
+    V = 4              # m/s
+    W = 5              # m/s
+    YAW = 6            # ψ, rad
+    GYRO_BIAS = 7      # b_g, rad/s
+    HEADING_BIAS = 8   # b_ψ, rad
+    DVL_SCALE = 9      # s
+    DEVIATION_B = 10   # B, the amplitude of sin ψ in the compass deviation, rad
+    DEVIATION_C = 11   # C, the amplitude of cos ψ, rad
+
+
+_N = len(State)  # state dimension
+#: the members as plain ints, for the per-step code (an exact int indexes fastest)
+(_NORTH, _EAST, _DOWN, _U, _V, _W, _YAW, _GYRO_BIAS, _HEADING_BIAS, _DVL_SCALE, _DEVIATION_B,
+ _DEVIATION_C) = map(int, State)
+#: the position p and the body velocity ν in x̂
+_POSITION = slice(_NORTH, _DOWN + 1)
+_VELOCITY = slice(_U, _W + 1)
 
 
 def _flat(*entries: tuple[int, int]) -> np.ndarray:
@@ -103,15 +132,24 @@ def _flat(*entries: tuple[int, int]) -> np.ndarray:
     return np.array([r * _N + c for r, c in entries])
 
 
+def _block(rows: slice, columns: slice) -> list[tuple[int, int]]:
+    """The (row, column) entries of a block, row by row."""
+    return [(r, c) for r in range(rows.start, rows.stop) for c in range(columns.start, columns.stop)]
+
+
 # the entries of F that change each step: ∂p/∂ν (9), ∂p/∂ψ (2), ∂ν/∂ν off-diagonal (6), ∂ν/∂b_g (2),
 # ∂ψ/∂b_g (1)
-_F_INDEX = _flat((0, 3), (0, 4), (0, 5), (1, 3), (1, 4), (1, 5), (2, 3), (2, 4), (2, 5), (0, 6), (1, 6),
-                 (3, 4), (3, 5), (4, 3), (4, 5), (5, 3), (5, 4), (3, 7), (4, 7), (6, 7))
+_F_INDEX = _flat(*_block(_POSITION, _VELOCITY), (_NORTH, _YAW), (_EAST, _YAW),
+                 (_U, _V), (_U, _W), (_V, _U), (_V, _W), (_W, _U), (_W, _V),
+                 (_U, _GYRO_BIAS), (_V, _GYRO_BIAS), (_YAW, _GYRO_BIAS))
 # the entries of Q that change each step: the ν block (9) and ψ (1)
-_Q_INDEX = _flat((3, 3), (3, 4), (3, 5), (4, 3), (4, 4), (4, 5), (5, 3), (5, 4), (5, 5), (6, 6))
+_Q_INDEX = _flat(*_block(_VELOCITY, _VELOCITY), (_YAW, _YAW))
 # pose covariance [N E D φ θ ψ] ← P rows/columns [N E D ψ]
-_POSE_FROM = np.ix_((0, 1, 2, 6), (0, 1, 2, 6))
-_POSE_TO = np.ix_((0, 1, 2, 5), (0, 1, 2, 5))
+_POSE_FROM = np.ix_((_NORTH, _EAST, _DOWN, _YAW), (_NORTH, _EAST, _DOWN, _YAW))
+_POSE_ROWS = tuple(pose_index(m) for m in (View.NORTH, View.EAST, View.DOWN, View.YAW))
+_POSE_TO = np.ix_(_POSE_ROWS, _POSE_ROWS)
+#: the AHRS's roll and pitch in the pose covariance
+_POSE_ROLL, _POSE_PITCH = pose_index(View.ROLL), pose_index(View.PITCH)
 
 
 def wrap(angle: float) -> float:
@@ -172,7 +210,7 @@ class ExtendedKalmanFilter:
         self._gate3 = float(chi2.ppf(params.gate_probability, 3))
         self._r_dvl = params.dvl_sigma**2 + params.dvl_bias_sigma**2
         self._x = np.zeros(_N)
-        self._x[0:3] = params.initial_position
+        self._x[_POSITION] = params.initial_position
         self._P = np.zeros((_N, _N))
         self._F = np.eye(_N)
         self._Q = np.zeros((_N, _N))
@@ -181,9 +219,9 @@ class ExtendedKalmanFilter:
         self._T = np.empty((_N, _N))      # scratch product
         self._H3 = np.zeros((3, _N))
         self._h_heading = np.zeros(_N)
-        self._h_heading[6] = self._h_heading[8] = 1.0
+        self._h_heading[_YAW] = self._h_heading[_HEADING_BIAS] = 1.0
         self._h_depth = np.zeros(_N)
-        self._h_depth[2] = 1.0
+        self._h_depth[_DOWN] = 1.0
         self._step = math.nan             # T of the constants in F and Q
         self._q_nu = self._q_psi = self._q_tilt = 0.0
         self._started = False
@@ -220,7 +258,7 @@ class ExtendedKalmanFilter:
             P, T = self._P, self._T
             np.add(P, P.T, out=T)
             np.multiply(T, 0.5, out=P)
-        n, e, d, u, v, w, psi, bg = self._x[:8].tolist()
+        n, e, d, u, v, w, psi, bg, _, _, _, _ = self._x.tolist()   # State's order
         p, q, r = self._rates
         return [u, v, w, p, q, r - bg, n, e, d, *self._tilt, wrap(psi)]
 
@@ -232,22 +270,28 @@ class ExtendedKalmanFilter:
         self._started = True
         self._tilt = (imu.attitude[0], imu.attitude[1])
         self._rates = imu.rates
-        self._x[6] = wrap(imu.attitude[2])
+        self._x[_YAW] = wrap(imu.attitude[2])
         sb2 = pr.heading_bias_sigma**2
-        self._P[:] = np.diag([pr.initial_sigma**2] * 3 + [INITIAL_VELOCITY_SIGMA**2] * 3
-                             + [pr.heading_sigma**2 + sb2, pr.gyro_bias_sigma**2, sb2, pr.dvl_scale_sigma**2]
-                             + [pr.heading_deviation_sigma**2] * 2)
-        self._P[6, 8] = self._P[8, 6] = -sb2
+        variance = np.empty(_N)
+        variance[_POSITION] = pr.initial_sigma**2
+        variance[_VELOCITY] = INITIAL_VELOCITY_SIGMA**2
+        variance[_YAW] = pr.heading_sigma**2 + sb2
+        variance[_GYRO_BIAS] = pr.gyro_bias_sigma**2
+        variance[_HEADING_BIAS] = sb2
+        variance[_DVL_SCALE] = pr.dvl_scale_sigma**2
+        variance[_DEVIATION_B] = variance[_DEVIATION_C] = pr.heading_deviation_sigma**2
+        self._P[:] = np.diag(variance)
+        self._P[_YAW, _HEADING_BIAS] = self._P[_HEADING_BIAS, _YAW] = -sb2
 
     def _set_step(self, dt: float) -> None:
         """The constants of F and Q for an IMU interval ``dt``."""
         pr = self.params
         self._step = dt
         decay = math.exp(-dt / pr.heading_bias_tau)
-        self._F[8, 8] = decay
-        self._Q[0, 0] = self._Q[1, 1] = pr.position_process_sigma**2 * dt
-        self._Q[7, 7] = pr.gyro_bias_walk**2 * dt
-        self._Q[8, 8] = pr.heading_bias_sigma**2 * (1.0 - decay * decay)
+        self._F[_HEADING_BIAS, _HEADING_BIAS] = decay
+        self._Q[_NORTH, _NORTH] = self._Q[_EAST, _EAST] = pr.position_process_sigma**2 * dt
+        self._Q[_GYRO_BIAS, _GYRO_BIAS] = pr.gyro_bias_walk**2 * dt
+        self._Q[_HEADING_BIAS, _HEADING_BIAS] = pr.heading_bias_sigma**2 * (1.0 - decay * decay)
         self._q_nu = (pr.accel_sigma * dt) ** 2 + pr.velocity_process_sigma**2 * dt
         self._q_tilt = (pr.gravity * pr.attitude_sigma * dt) ** 2
         self._q_psi = (pr.gyro_sigma * dt) ** 2
@@ -257,7 +301,7 @@ class ExtendedKalmanFilter:
         if dt != self._step:
             self._set_step(dt)
         g = self.params.gravity
-        n, e, d, u, v, w, psi, bg, bpsi = self._x[:9].tolist()
+        n, e, d, u, v, w, psi, bg, bpsi, scale, dev_b, dev_c = self._x.tolist()   # State's order
         r0 = rotation_matrix(*self._tilt, psi)
         phi, theta, _ = imu.attitude
         p, q, r = imu.rates
@@ -277,8 +321,8 @@ class ExtendedKalmanFilter:
         dn = h * (a0[0] * u + a0[1] * v + a0[2] * w + b0[0] * u1 + b0[1] * v1 + b0[2] * w1)
         de = h * (a1[0] * u + a1[1] * v + a1[2] * w + b1[0] * u1 + b1[1] * v1 + b1[2] * w1)
         dd = h * (a2[0] * u + a2[1] * v + a2[2] * w + b2[0] * u1 + b2[1] * v1 + b2[2] * w1)
-        self._x[0:8] = (n + dn, e + de, d + dd, u1, v1, w1, wrap(psi1), bg)
-        self._x[8] = self._F[8, 8] * bpsi
+        self._x[:] = (n + dn, e + de, d + dd, u1, v1, w1, wrap(psi1), bg,   # s, B, C: constant
+                      self._F[_HEADING_BIAS, _HEADING_BIAS] * bpsi, scale, dev_b, dev_c)
         self.distance += math.hypot(dn, de)
         # F = I + A T at the changing entries, in _F_INDEX's order
         self._F.reshape(-1)[_F_INDEX] = (
@@ -358,37 +402,38 @@ class ExtendedKalmanFilter:
     def _heading(self, measured: float) -> None:
         """AHRS heading: h = ψ + b_ψ + B sin ψ + C cos ψ (the compass's one-cycle deviation)."""
         x, h = self._x, self._h_heading
-        psi, b, c = x[6], x[10], x[11]
+        psi, b, c = x[_YAW], x[_DEVIATION_B], x[_DEVIATION_C]
         sp, cp = math.sin(psi), math.cos(psi)
-        h[6], h[10], h[11] = 1.0 + b * cp - c * sp, sp, cp
-        self._scalar('heading', wrap(measured - psi - x[8] - b * sp - c * cp), h, self.params.heading_sigma**2)
-        x[6] = wrap(x[6])
+        h[_YAW], h[_DEVIATION_B], h[_DEVIATION_C] = 1.0 + b * cp - c * sp, sp, cp
+        self._scalar('heading', wrap(measured - psi - x[_HEADING_BIAS] - b * sp - c * cp), h,
+                     self.params.heading_sigma**2)
+        x[_YAW] = wrap(x[_YAW])
 
     def _dvl(self, z: tuple[float, float, float]) -> None:
         """Bottom-lock velocity: h = (1+s)ν."""
         x, H = self._x, self._H3
-        u, v, w, s = x[3], x[4], x[5], x[9]
+        u, v, w, s = x[_U], x[_V], x[_W], x[_DVL_SCALE]
         H.fill(0.0)
-        H[0, 3] = H[1, 4] = H[2, 5] = 1.0 + s
-        H[:, 9] = u, v, w
+        H[0, _U] = H[1, _V] = H[2, _W] = 1.0 + s   # rows: the DVL's axes
+        H[:, _DVL_SCALE] = u, v, w
         self._vector('dvl', (z[0] - (1.0 + s) * u, z[1] - (1.0 + s) * v, z[2] - (1.0 + s) * w), self._r_dvl)
 
     def _depth(self, z: float) -> None:
         """Pressure depth: h = D."""
-        self._scalar('depth', z - self._x[2], self._h_depth, self.params.depth_sigma**2)
+        self._scalar('depth', z - self._x[_DOWN], self._h_depth, self.params.depth_sigma**2)
 
     def _fix(self, name: str, fix: FixReading) -> None:
         """Position fix of latency L: h = p − L R ν."""
-        n, e, d, u, v, w, psi = self._x[:7].tolist()
+        n, e, d, u, v, w, psi, _, _, _, _, _ = self._x.tolist()   # State's order
         lat = self._latency[name]
         rot = rotation_matrix(*self._tilt, psi)
         vn = [row[0] * u + row[1] * v + row[2] * w for row in rot]
         H = self._H3
         H.fill(0.0)
-        H[0, 0] = H[1, 1] = H[2, 2] = 1.0
-        H[:, 3:6] = rot
-        H[:, 3:6] *= -lat
-        H[0:2, 6] = lat * vn[1], -lat * vn[0]
+        H[0, _NORTH] = H[1, _EAST] = H[2, _DOWN] = 1.0   # rows: the fix's N, E, D
+        H[:, _VELOCITY] = rot
+        H[:, _VELOCITY] *= -lat
+        H[0:2, _YAW] = lat * vn[1], -lat * vn[0]
         fn, fe, fd = fix.position
         innovation = (fn - n + lat * vn[0], fe - e + lat * vn[1], fd - d + lat * vn[2])
         if self._vector(name, innovation, fix.sigma**2):
@@ -407,14 +452,14 @@ class ExtendedKalmanFilter:
     def position_covariance(self) -> tuple[float, float, float]:
         """(P_NN, P_NE, P_EE) of the horizontal position, m² (for NEES)."""
         P = self._P
-        return float(P[0, 0]), float(P[0, 1]), float(P[1, 1])
+        return float(P[_NORTH, _NORTH]), float(P[_NORTH, _EAST]), float(P[_EAST, _EAST])
 
     def covariance(self) -> list[float]:
         """6×6 pose covariance, row-major, NED/FRD order [N E D φ θ ψ]: position and heading
         blocks from P; φ and θ (inputs, not states) with the AHRS's roll/pitch σ², no cross terms."""
-        cov = np.zeros((6, 6))
+        cov = np.zeros((POSE_SIZE, POSE_SIZE))
         cov[_POSE_TO] = self._P[_POSE_FROM]
-        cov[3, 3] = cov[4, 4] = self.params.attitude_sigma**2
+        cov[_POSE_ROLL, _POSE_ROLL] = cov[_POSE_PITCH, _POSE_PITCH] = self.params.attitude_sigma**2
         return cov.ravel().tolist()
 
     def status(self) -> dict[str, str]:
@@ -423,11 +468,11 @@ class ExtendedKalmanFilter:
         the gate (and the fixes accepted) per sensor."""
         P, x = self._P, self._x
         out = {
-            'sigma': f'{math.sqrt(P[0, 0] + P[1, 1]):.3f}',
+            'sigma': f'{math.sqrt(P[_NORTH, _NORTH] + P[_EAST, _EAST]):.3f}',
             'distance': f'{self.distance:.2f}',
-            'heading_bias_deg': f'{math.degrees(x[8]):.3f}',
-            'dvl_scale': f'{x[9]:.5f}',
-            'gyro_bias': f'{x[7]:.2e}',
+            'heading_bias_deg': f'{math.degrees(x[_HEADING_BIAS]):.3f}',
+            'dvl_scale': f'{x[_DVL_SCALE]:.5f}',
+            'gyro_bias': f'{x[_GYRO_BIAS]:.2e}',
         }
         for name, count in self.rejected.items():
             out[f'rejected_{name}'] = str(count)

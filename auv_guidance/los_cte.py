@@ -26,7 +26,12 @@ from auv_dynamics.kinematics import rotation_matrix
 from auv_guidance.geometry import heading_error, los_heading, los_point
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Point, cross_track_error, distance_to_go
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput, Leg, Mode
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_U, _V, _W, _NORTH, _EAST, _ROLL, _PITCH, _YAW = map(int, (View.U, View.V, View.W, View.NORTH, View.EAST, View.ROLL,
+                                                            View.PITCH, View.YAW))
 
 
 @dataclass(frozen=True)
@@ -50,10 +55,10 @@ class LosCteGuidance:
     def update(self, x: Sequence[float], leg: Leg) -> GuidanceOutput:
         """Guidance for the navigation estimate x̂ = [u v w p q r N E D φ θ ψ] on ``leg``."""
         p = self.params
-        pos: Point = (x[6], x[7])
+        pos: Point = (x[_NORTH], x[_EAST])
         seg = leg.segment
-        beta = math.atan2(x[1], x[0]) if abs(x[0]) + abs(x[1]) > 1e-6 else 0.0
-        psi_tilde = heading_error(x[11], beta, seg)
+        beta = math.atan2(x[_V], x[_U]) if abs(x[_U]) + abs(x[_V]) > 1e-6 else 0.0
+        psi_tilde = heading_error(x[_YAW], beta, seg)
         if self.mode is Mode.CTE and abs(psi_tilde) > p.los_enter:
             self.mode = Mode.LOS
         elif self.mode is Mode.LOS and abs(psi_tilde) < p.los_exit:
@@ -72,7 +77,7 @@ def leg_output(x: Sequence[float], leg: Leg, profile: DepthProfile, mode: Mode, 
     """The guidance output on ``leg`` for the estimate x̂ with the desired heading and reference
     point a law chose: the leg's geometry (cross-track error, distance to go, along-track s) and
     the depth reference D_d(s), Ḋ_d = D_d'(s) ṡ."""
-    pos: Point = (x[6], x[7])
+    pos: Point = (x[_NORTH], x[_EAST])
     seg = leg.segment
     to_go = distance_to_go(pos, seg)
     along = leg.along_start + seg.length - to_go
@@ -94,6 +99,6 @@ def leg_output(x: Sequence[float], leg: Leg, profile: DepthProfile, mode: Mode, 
 
 def along_track_speed(x: Sequence[float], heading: float) -> float:
     """ṡ: the NED horizontal velocity R(Θ)ν (Fossen 2021 eq. (2.40)) on the direction ``heading``."""
-    (r00, r01, r02), (r10, r11, r12), _ = rotation_matrix(x[9], x[10], x[11])
-    u, v, w = x[0], x[1], x[2]
+    (r00, r01, r02), (r10, r11, r12), _ = rotation_matrix(x[_ROLL], x[_PITCH], x[_YAW])
+    u, v, w = x[_U], x[_V], x[_W]
     return (r00 * u + r01 * v + r02 * w) * math.cos(heading) + (r10 * u + r11 * v + r12 * w) * math.sin(heading)

@@ -19,8 +19,12 @@ from dataclasses import dataclass, replace
 from auv_guidance.los_cte import leg_output
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.frames import wrap_angle
+from auv_msgs_py.state import View
 from auv_msgs_py.trajectory import PlanarMotion
 from auv_msgs_py.types import GuidanceOutput, Leg, Mode
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_NORTH, _EAST, _YAW = map(int, (View.NORTH, View.EAST, View.YAW))
 
 
 @dataclass(frozen=True)
@@ -41,9 +45,9 @@ class TrajectoryGuidance:
         """Guidance for the estimate x̂ = [u v w p q r N E D φ θ ψ] at time t (s)."""
         ref = self.params.reference
         point, velocity = ref.position(t), ref.velocity(t)
-        course = math.atan2(velocity[1], velocity[0]) if math.hypot(*velocity) > 0.0 else x[11]
-        out = leg_output(x, leg, self.params.depth_profile, Mode.TRACK, course, point, wrap_angle(x[11] - course))
-        return replace(out, cross_track_error=math.hypot(x[6] - point[0], x[7] - point[1]),
+        course = math.atan2(velocity[1], velocity[0]) if math.hypot(*velocity) > 0.0 else x[_YAW]
+        out = leg_output(x, leg, self.params.depth_profile, Mode.TRACK, course, point, wrap_angle(x[_YAW] - course))
+        return replace(out, cross_track_error=math.hypot(x[_NORTH] - point[0], x[_EAST] - point[1]),
                        reference_velocity=velocity, reference_acceleration=ref.acceleration(t))
 
 

@@ -36,7 +36,11 @@ from dataclasses import dataclass, replace
 
 from auv_guidance.los_cte import leg_output
 from auv_msgs_py.depth_profile import DepthProfile
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput, Leg, Mode
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_DOWN = int(View.DOWN)
 
 
 @dataclass(frozen=True)
@@ -100,7 +104,7 @@ class VerticalLosGuidance:
         """Guidance for the estimate x̂ = [u v w p q r N E D φ θ ψ] on ``leg``."""
         p = self.params
         out = leg_output(x, leg, p.profile, Mode.CRUISE, leg.segment.heading, leg.segment.end, 0.0)
-        s, depth = out.along_track, x[8]
+        s, depth = out.along_track, x[_DOWN]
         self._advance(s, depth)
         start, end = self.points[self.segment - 1], self.points[self.segment]
         mode = phase(start[1], end[1])

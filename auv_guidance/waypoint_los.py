@@ -19,7 +19,11 @@ from auv_guidance.geometry import los_heading
 from auv_guidance.los_cte import leg_output
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.frames import wrap_angle
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput, Leg, Mode
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_NORTH, _EAST, _YAW = map(int, (View.NORTH, View.EAST, View.YAW))
 
 
 @dataclass(frozen=True)
@@ -38,6 +42,6 @@ class GuoLosGuidance:
     def update(self, x: Sequence[float], leg: Leg) -> GuidanceOutput:
         """Guidance for the estimate x̂ = [u v w p q r N E D φ θ ψ] on ``leg``."""
         target = leg.segment.end
-        desired = los_heading((x[6], x[7]), target) % math.tau
+        desired = los_heading((x[_NORTH], x[_EAST]), target) % math.tau
         return leg_output(x, leg, self.params.depth_profile, Mode.LOS, desired, target,
-                          wrap_angle(x[11] - desired))
+                          wrap_angle(x[_YAW] - desired))

@@ -18,13 +18,17 @@ import pytest
 from scipy.stats import chi2
 
 from auv_dynamics.sensors import ATMOSPHERE_PA
-from auv_guidance.ekf import EkfParams, ExtendedKalmanFilter, wrap
+from auv_guidance.ekf import EkfParams, ExtendedKalmanFilter, State, wrap
+from auv_msgs_py.state import HORIZONTAL, View
 from auv_msgs_py.types import DepthReading, DvlReading, FixReading, ImuReading
 
 T = 0.05
 SPEED = 1.5
 DEPTH = 10.0
 DVL_EVERY, DEPTH_EVERY = 4, 2
+#: x̂'s body velocity ν, and the states of the motion's NEES: ν, ψ, b_g
+VELOCITY = [State.U, State.V, State.W]
+MOTION = [*VELOCITY, State.YAW, State.GYRO_BIAS]
 #: exact models: no inflation, so the filter's Q is the truth's noise
 EXACT = EkfParams(initial_position=(0.0, 0.0, DEPTH), velocity_process_sigma=0.0)
 
@@ -103,17 +107,17 @@ def simulate(params: EkfParams, seed: int, duration: float, *, heading: float = 
                                            fix_e[k] + n[1], DEPTH + n[2]), fix_sigma)
         estimate[k] = ekf.update(readings)
         pcov[k] = ekf.position_covariance()
-        velocity_var[k] = np.trace(ekf.state_covariance()[3:6, 3:6])
+        velocity_var[k] = np.trace(ekf.state_covariance()[np.ix_(VELOCITY, VELOCITY)])
     truth = np.column_stack((north, east, np.full(k_max, DEPTH)))
-    jump = np.hypot(*np.diff(estimate[:, 6:8], axis=0, prepend=estimate[:1, 6:8]).T)
+    jump = np.hypot(*np.diff(estimate[:, HORIZONTAL], axis=0, prepend=estimate[:1, HORIZONTAL]).T)
     error = ekf.state() - (*truth[-1], SPEED, 0.0, 0.0, psi[-1], gyro_bias[-1], heading_bias, scale, *deviation)
-    error[6] = wrap(error[6])
+    error[State.YAW] = wrap(error[State.YAW])
     return Run(ekf, t, truth, psi, estimate, pcov, velocity_var, jump, error)
 
 
 def horizontal_nees(run: Run) -> np.ndarray:
     """eᵀ P⁻¹ e of the horizontal position error, per step."""
-    en, ee = (run.estimate[:, 6:8] - run.truth[:, 0:2]).T
+    en, ee = (run.estimate[:, HORIZONTAL] - run.truth[:, 0:2]).T
     pnn, pne, pee = run.pcov.T
     return (pee * en * en - 2.0 * pne * en * ee + pnn * ee * ee) / (pnn * pee - pne * pne)
 
@@ -151,10 +155,10 @@ def test_position_nees_is_consistent_over_monte_carlo_runs(fix_every: int, turn_
     for seed in range(m):
         run = simulate(params, seed, 100.0, fix_every=fix_every, turn_rate=turn_rate)
         nees += horizontal_nees(run)[checked]
-        motion += final_nees(run, [3, 4, 5, 6, 7])
-        assert np.abs(run.estimate[-200:, 0] - SPEED).max() < 0.02
-        assert np.abs(run.estimate[-200:, 1:3]).max() < 0.02
-        assert np.abs(run.estimate[-200:, 5] - turn_rate).max() < 0.01   # r − b̂_g
+        motion += final_nees(run, MOTION)
+        assert np.abs(run.estimate[-200:, View.U] - SPEED).max() < 0.02
+        assert np.abs(run.estimate[-200:, [View.V, View.W]]).max() < 0.02
+        assert np.abs(run.estimate[-200:, View.R] - turn_rate).max() < 0.01   # r − b̂_g
         if fix_every:
             status = run.ekf.status()
             fixes += int(status['fixes_usbl'])
@@ -198,8 +202,8 @@ def test_dvl_dropout_covariance_is_consistent() -> None:
     velocity = position = 0.0
     for seed in range(m):
         run = simulate(params, seed, 50.0, dvl_lost=(20.0, math.inf))
-        velocity += final_nees(run, [3, 4, 5])
-        position += final_nees(run, [0, 1])
+        velocity += final_nees(run, VELOCITY)
+        position += final_nees(run, [State.NORTH, State.EAST])
     for total, dof in ((velocity, 3), (position, 2)):
         low, high = chi2.ppf([0.005, 0.995], dof * m) / m
         assert low < total / m < high, (dof, total / m, low, high)
@@ -225,7 +229,7 @@ def test_heading_through_180_degrees_stays_continuous() -> None:
     the position is unaffected."""
     params = replace(EXACT, aids=('usbl',))
     run = simulate(params, 11, 60.0, heading=math.pi - 0.05, turn_rate=0.002, fix_every=40)
-    psi_hat = run.estimate[:, 11]
+    psi_hat = run.estimate[:, View.YAW]
     assert int(run.ekf.status()['rejected_heading']) <= 5     # ~0.1 % of 1201 at the gate, no more
     assert np.all((psi_hat > -math.pi) & (psi_hat <= math.pi))
     assert psi_hat.min() < -3.0 and psi_hat.max() > 3.0     # it did cross
@@ -242,13 +246,14 @@ def test_heading_bias_is_estimated_from_position_fixes() -> None:
     params = replace(EXACT, heading_bias_sigma=math.radians(1.0), aids=('usbl',))
     bias = math.radians(1.0)
     aided = simulate(params, 5, 200.0, heading_bias=bias, fix_every=40)
-    assert abs(aided.ekf.state()[8] - bias) < math.radians(0.5)
-    assert abs(aided.ekf.state()[8] - bias) < 3.0 * math.sqrt(aided.ekf.state_covariance()[8, 8])
+    b = State.HEADING_BIAS
+    assert abs(aided.ekf.state()[b] - bias) < math.radians(0.5)
+    assert abs(aided.ekf.state()[b] - bias) < 3.0 * math.sqrt(aided.ekf.state_covariance()[b, b])
     assert float(aided.ekf.status()['heading_bias_deg']) == pytest.approx(1.0, abs=0.5)
     assert horizontal_error(aided)[-1] < 3.0 * sigma(aided)[-1]
     alone = simulate(replace(params, aids=()), 5, 200.0, heading_bias=bias)
     error = horizontal_error(alone)
-    assert abs(alone.ekf.state()[8]) < math.radians(0.1)        # unobservable: stays at its prior
+    assert abs(alone.ekf.state()[b]) < math.radians(0.1)        # unobservable: stays at its prior
     assert error[-1] > 3.0 * error[len(error) // 10]               # grows with the distance
     assert np.all(error < 3.0 * sigma(alone))
 
@@ -285,8 +290,10 @@ def test_interface() -> None:
     assert cov[0, 0] == pytest.approx(0.25) and cov[3, 3] == pytest.approx(EXACT.attitude_sigma**2)
     assert cov[5, 5] == pytest.approx(EXACT.heading_sigma**2)
     assert ekf.position_covariance() == (cov[0, 0], cov[0, 1], cov[1, 1])
-    status = ekf.status()
+    status, x_hat = ekf.status(), ekf.state()
     assert status['sigma'] == f'{math.sqrt(0.5):.3f}'
+    assert status['dvl_scale'] == f'{x_hat[State.DVL_SCALE]:.5f}'
+    assert status['gyro_bias'] == f'{x_hat[State.GYRO_BIAS]:.2e}'
     assert {'distance', 'heading_bias_deg', 'dvl_scale', 'gyro_bias', 'rejected_dvl', 'rejected_heading',
             'rejected_depth', 'rejected_usbl', 'fixes_usbl', 'rejected_gps', 'fixes_gps'} <= status.keys()
     assert status['fixes_gps'] == '0'
@@ -299,6 +306,6 @@ def test_a_compass_deviation_is_learnt_on_a_turn_with_fixes_and_bounded_without(
     params = replace(EXACT, heading_deviation_sigma=math.radians(1.5), aids=('usbl',))
     deviation = (math.radians(1.5), math.radians(-1.0))
     aided = simulate(params, 3, 400.0, turn_rate=math.radians(3.0), deviation=deviation, fix_every=40)
-    assert np.allclose(aided.ekf.state()[10:12], deviation, atol=math.radians(0.5))
+    assert np.allclose(aided.ekf.state()[[State.DEVIATION_B, State.DEVIATION_C]], deviation, atol=math.radians(0.5))
     alone = simulate(replace(params, aids=()), 3, 400.0, turn_rate=math.radians(3.0), deviation=deviation)
     assert np.all(horizontal_error(alone) < 3.0 * sigma(alone))
