@@ -55,7 +55,11 @@ from auv_control.adaptive import (
     robust_effort,
 )
 from auv_control.control_output import ControlOutput
+from auv_msgs_py.state import View
 from auv_msgs_py.types import AdaptiveState, GuidanceOutput
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_U, _W, _Q, _PITCH = map(int, (View.U, View.W, View.Q, View.PITCH))
 
 #: the parameters of a₃ (29)
 SPEED_PARAMETERS = 6
@@ -149,7 +153,7 @@ class NguyenSpeed:
     def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
         """Propeller force for the estimate x (12-state) and the desired speed (NaN: off)."""
         p = self.params
-        u, w, q, theta = x[0], x[2], x[4], x[10]
+        u, w, q, theta = x[_U], x[_W], x[_Q], x[_PITCH]
         q_dot = float(self._rate(np.array((q,)))[0])
         used = tuple(self.estimates.tolist())
         if not math.isfinite(guidance.desired_speed):

@@ -66,7 +66,11 @@ from auv_control.adaptive import (
     robust_effort,
 )
 from auv_control.control_output import ControlOutput
+from auv_msgs_py.state import View
 from auv_msgs_py.types import AdaptiveState, GuidanceOutput, Mode
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_U, _W, _Q, _PITCH = map(int, (View.U, View.W, View.Q, View.PITCH))
 
 #: the parameters of a₂ (18)
 PITCH_PARAMETERS = 9
@@ -190,7 +194,7 @@ class NguyenPitch:
         """Moving mass and piston for the estimate x (12-state) and the desired pitch (a NaN
         desired pitch holds the last one)."""
         p = self.params
-        u, w, q, theta = x[0], x[2], x[4], x[10]
+        u, w, q, theta = x[_U], x[_W], x[_Q], x[_PITCH]
         if not self._filter.started:
             self._filter.start(theta, q)
         reference = self._filter(guidance.desired_pitch)

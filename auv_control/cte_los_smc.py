@@ -52,7 +52,11 @@ from dataclasses import dataclass
 
 from auv_control.control_output import ControlOutput
 from auv_control.yaw_model import YawModel
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput, Mode
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_U, _V, _R, _YAW = map(int, (View.U, View.V, View.R, View.YAW))
 
 _MIN_SPEED = 0.3  # m/s: floor on the measured speed over ground in the CTE law's divisor
 
@@ -148,7 +152,7 @@ class HeadingSmc:
     def rudder(self, x: Sequence[float], guidance: GuidanceOutput) -> float:
         """δ_r of eq. (26) (CTE mode) or eq. (30) (LOS mode), rad."""
         p = self.params
-        u, v, r, psi = x[0], x[1], x[5], x[11]
+        u, v, r, psi = x[_U], x[_V], x[_R], x[_YAW]
         speed = max(math.hypot(u, v), _MIN_SPEED)
         a, b = p.model.a(p.design_speed), p.model.b(p.design_speed)
         if guidance.mode is Mode.LOS:

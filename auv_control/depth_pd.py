@@ -18,7 +18,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from auv_control.control_output import ControlOutput
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_Q, _DOWN, _PITCH = map(int, (View.Q, View.DOWN, View.PITCH))
 
 
 @dataclass(frozen=True)
@@ -41,5 +45,5 @@ class DepthPd:
     def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
         """Stern plane (rad) for the navigation estimate x̂ (12-state) and the depth reference."""
         p = self.params
-        theta_d = max(-p.max_pitch, min(p.max_pitch, p.k_z * (x[8] - guidance.depth)))
-        return ControlOutput({self.joint: p.k_theta * (x[10] - theta_d) + p.k_q * x[4]})
+        theta_d = max(-p.max_pitch, min(p.max_pitch, p.k_z * (x[_DOWN] - guidance.depth)))
+        return ControlOutput({self.joint: p.k_theta * (x[_PITCH] - theta_d) + p.k_q * x[_Q]})

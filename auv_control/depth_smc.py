@@ -56,9 +56,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from auv_control.control_output import ControlOutput
-from auv_control.diving_model import DivingModel
+from auv_control.diving_model import DivingModel, DivingState
 from auv_dynamics.vehicle import Limits
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput, SlidingState
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_W, _Q, _DOWN, _PITCH = map(int, (View.W, View.Q, View.DOWN, View.PITCH))
 
 #: Gao et al. 2012 eq. (32): |δ_s| ≤ 60°, |δ̇_s| ≤ 20°/s
 PLANE_LIMITS = Limits.symmetric(math.radians(60.0), math.radians(20.0))
@@ -113,10 +117,10 @@ class SurfaceDesign:
         ac = a - np.outer(b, k)
         _, sv, vt = np.linalg.svd(ac.T)                               # left null vector of A_c
         h = vt[-1]
-        if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(h[3]) < 1e-12:
+        if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(h[DivingState.DOWN]) < 1e-12:
             msg = 'the zero-eigenvalue eigenvector has no depth component; choose other poles'
             raise ValueError(msg)
-        h = h / h[3]
+        h = h / h[DivingState.DOWN]
         return cls(k, h, float(h @ b))
 
 
@@ -130,8 +134,9 @@ class DepthSmc:
         self.joint = joint
         self.design = SurfaceDesign.place(params.model, params.poles)
         k, h = self.design.k.tolist(), self.design.h.tolist()
-        self._k, self._h = k[:4], h[:4]
-        self._k_xi, self._h_xi = (k[4], h[4]) if params.model.integral else (0.0, 0.0)
+        xi = DivingState.INTEGRAL
+        self._k, self._h = k[:xi], h[:xi]   # on [w, q, θ, D]
+        self._k_xi, self._h_xi = (k[xi], h[xi]) if params.model.integral else (0.0, 0.0)
         self._xi = 0.0
         self._last = params.initial
 
@@ -139,7 +144,7 @@ class DepthSmc:
         """Stern plane (rad) for the estimate x̂ (12-state) and the depth reference."""
         p, hb = self.params, self.design.hb
         (kw, kq, kt, kd), (hw, hq, ht, hd) = self._k, self._h
-        w, q, theta, error = x[2], x[4], x[10], x[8] - guidance.depth
+        w, q, theta, error = x[_W], x[_Q], x[_PITCH], x[_DOWN] - guidance.depth
         sigma = hw * w + hq * q + ht * theta + hd * error + self._h_xi * self._xi
         if self._h_xi and abs(sigma) < p.phi0:
             self._xi += error * p.period

@@ -22,15 +22,32 @@ speed makes D decrease.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import IntEnum
 
 import numpy as np
 
 from auv_dynamics.design import DivingDerivatives
 
 
+class DivingState(IntEnum):
+    """Index of each entry of the design state x = [w, q, θ, D] (and ξ with ``integral``), of A's
+    rows and columns and of b."""
+
+    W = 0          # heave velocity, m/s
+    Q = 1          # pitch rate, rad/s
+    PITCH = 2      # θ, rad
+    DOWN = 3       # depth D, m (NED, positive down)
+    INTEGRAL = 4   # ξ = ∫(D - D_d) dt, m·s
+
+
+#: the body-velocity block [w, q] of the state (the rows of the inertia matrix)
+_BODY = slice(DivingState.W, DivingState.Q + 1)
+
+
 @dataclass(frozen=True)
 class DivingModel:
-    """ẋ = A x + b δ_s at ``speed``; ``a`` is 4×4, ``b`` has 4 entries."""
+    """ẋ = A x + b δ_s at ``speed``; ``a`` is 4×4, ``b`` has 4 entries (5 with ``integral``), in
+    ``DivingState``'s order."""
 
     speed: float
     a: np.ndarray
@@ -45,15 +62,17 @@ class DivingModel:
         restoring = np.array([0.0, d.m_theta])
         plane = np.array([d.z_delta * u * u, d.m_delta * u * u])
         inv = np.linalg.inv(d.inertia)
-        a = np.zeros((4, 4))
-        a[:2, :2] = inv @ damping
-        a[:2, 2] = inv @ restoring
-        a[2, 1] = 1.0
-        a[3, 0], a[3, 2] = 1.0, -u
-        b = np.zeros(4)
-        b[:2] = inv @ plane
+        s = DivingState
+        n = s.DOWN + 1
+        a = np.zeros((n, n))
+        a[_BODY, _BODY] = inv @ damping
+        a[_BODY, s.PITCH] = inv @ restoring
+        a[s.PITCH, s.Q] = 1.0                # θ̇ = q
+        a[s.DOWN, s.W], a[s.DOWN, s.PITCH] = 1.0, -u   # Ḋ = w - U θ
+        b = np.zeros(n)
+        b[_BODY] = inv @ plane
         if integral:
             a = np.pad(a, ((0, 1), (0, 1)))
-            a[4, 3] = 1.0                    # ξ̇ = D - D_d
+            a[s.INTEGRAL, s.DOWN] = 1.0      # ξ̇ = D - D_d
             b = np.append(b, 0.0)
         return cls(speed, a, b, integral)

@@ -12,7 +12,11 @@ from dataclasses import dataclass
 
 from auv_control.control_output import ControlOutput
 from auv_control.smflc import FuzzyMap, boundary_layer_law, sliding_error
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput, SlidingState
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_R, _YAW = map(int, (View.R, View.YAW))
 
 #: yaw moment (N·m) and the estimate → joint commands
 Allocation = Callable[[float, Sequence[float]], dict[str, float]]
@@ -50,7 +54,7 @@ class _MomentHeading:
         raise NotImplementedError
 
     def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
-        se = sliding_error(x[11], guidance.desired_heading, x[5], 0.0, self.lam)
+        se = sliding_error(x[_YAW], guidance.desired_heading, x[_R], 0.0, self.lam)
         return ControlOutput(self.allocation(self.moment(se), x), SlidingState(se, self.layer, 0.0, True))
 
 

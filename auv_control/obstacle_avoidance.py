@@ -78,7 +78,11 @@ from enum import StrEnum
 import numpy as np
 
 from auv_msgs_py.frames import wrap_angle
+from auv_msgs_py.state import View
 from auv_msgs_py.types import Obstacle
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_U, _NORTH, _EAST, _YAW = map(int, (View.U, View.NORTH, View.EAST, View.YAW))
 
 HALF_PI = math.pi / 2.0
 
@@ -187,7 +191,7 @@ class ObstacleAvoidance:
                tau_n: float) -> AvoidanceOutput:
         """(τ_X, τ_N) of the tracking law → the commands of this step; ``x`` the 12-state estimate
         [u v w p q r N E D φ θ ψ] (NED), ``obstacles`` those the sensor reports now."""
-        north, east, psi = x[6], x[7], x[11]
+        north, east, psi = x[_NORTH], x[_EAST], x[_YAW]
         seen = [sight(o, north, east, psi, self.params) for o in obstacles]
         moment, static_id = self._static_moment(seen)
         threat = self._threat(seen)
@@ -197,7 +201,7 @@ class ObstacleAvoidance:
             return AvoidanceOutput(tau_x, tau_n + moment, AvoidanceMode.STATIC, static_id)
         p, oid = self.params, threat.obstacle.id
         if abs(threat.theta_m) >= HALF_PI:
-            return AvoidanceOutput(-p.brake_gain * x[0], 0.0, AvoidanceMode.STOP, oid)
+            return AvoidanceOutput(-p.brake_gain * x[_U], 0.0, AvoidanceMode.STOP, oid)
         if self._side is None:
             self._side = turn_side(threat)
         sign = -1.0 if self._side is AvoidanceMode.LEFT else 1.0

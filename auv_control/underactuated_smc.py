@@ -120,7 +120,11 @@ from auv_control.control_output import ControlOutput
 from auv_control.obstacle_avoidance import ObstacleAvoidance
 from auv_control.yaw_allocation import DifferentialThrust
 from auv_msgs_py.frames import wrap_angle
+from auv_msgs_py.state import View
 from auv_msgs_py.types import GuidanceOutput, Obstacle, SlidingState
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_U, _V, _R, _NORTH, _EAST, _YAW = map(int, (View.U, View.V, View.R, View.NORTH, View.EAST, View.YAW))
 
 #: relative slack when comparing the forces the thrusters make with those asked of them
 _REALISED_TOLERANCE = 1e-9
@@ -338,7 +342,7 @@ class UnderactuatedSmc:
     def forces(self, x: Sequence[float], guidance: GuidanceOutput) -> tuple[float, float, bool]:
         """(τ_X (N), τ_N (N·m), saturated) of (4)-(22) at the estimate x: one control step."""
         p, m = self.params, self.params.model
-        u, v, r, north, east, psi = x[0], x[1], x[5], x[6], x[7], x[11]
+        u, v, r, north, east, psi = x[_U], x[_V], x[_R], x[_NORTH], x[_EAST], x[_YAW]
         cos_psi, sin_psi = math.cos(psi), math.sin(psi)
         vx_d, vy_d = _finite_or_zero(guidance.reference_velocity)
         ax_d, ay_d = _finite_or_zero(guidance.reference_acceleration)

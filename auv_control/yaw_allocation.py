@@ -19,6 +19,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from auv_dynamics.design import ThrustYawModel, YawDerivatives
+from auv_msgs_py.state import View
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_U = int(View.U)
 
 
 @dataclass(frozen=True)
@@ -73,5 +77,5 @@ class DifferentialThrust:
         return port + starboard, self.model.arm * (port - starboard)
 
     def __call__(self, moment: float, x: Sequence[float]) -> dict[str, float]:
-        """The thrusts for ``moment`` at the estimate x (its surge speed x[0])."""
-        return self.thrusts(moment, self.surge_force(x[0]))
+        """The thrusts for ``moment`` at the estimate x (12-state; its surge speed u)."""
+        return self.thrusts(moment, self.surge_force(x[_U]))

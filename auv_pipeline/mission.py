@@ -14,8 +14,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from auv_guidance.waypoint_switcher import WaypointSwitcher
+from auv_msgs_py.state import View
 from auv_msgs_py.topics import ABORTED, COMPLETE, RUNNING
 from auv_msgs_py.types import Leg
+
+#: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
+_NORTH, _EAST = map(int, (View.NORTH, View.EAST))
 
 
 class MissionStage:
@@ -46,7 +50,7 @@ class MissionStage:
             self.abort(f'duration {self._duration_ns / 1e9:g} s spent with {reached} of '
                        f'{len(self.switcher.params.route.segments)} waypoints reached')
             return None
-        leg = self.switcher.update((estimate[6], estimate[7]))
+        leg = self.switcher.update((estimate[_NORTH], estimate[_EAST]))
         if leg is None and self._timed:
             return self._leg
         if leg is None:
