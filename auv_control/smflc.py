@@ -53,7 +53,6 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 from auv_msgs_py.frames import wrap_angle
@@ -294,8 +293,3 @@ def make_partition(kind: str, m: int, factor: float) -> Partition:
     if kind == 'dilating':
         return Partition.dilating(m, factor)
     raise ValueError(f"partition kind must be 'shrinking' or 'dilating', got {kind!r}")
-
-
-def transfer_curve(fuzzy: FuzzyMap, points: int = 201) -> Sequence[tuple[float, float]]:
-    """(SE*, u*) over [-1, 1]: the controller's transfer curve (Guo Figs. 5, 12)."""
-    return [(se, fuzzy(se)) for se in (-1.0 + 2.0 * k / (points - 1) for k in range(points))]

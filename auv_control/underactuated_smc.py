@@ -231,34 +231,23 @@ class UnderactuatedSmcParams:
 
 @dataclass(frozen=True)
 class TrackingSurfaces:
-    """One step's errors and surfaces: s1 (m/s) of (10), s2 (rad) of (16); x_e, y_e (m) of (3); u_d, v_d
-    (m/s) of (7) and u_e, v_e of (9); ψ_d (rad, unwrapped) and ψ̇_d (rad/s) of (4), ψ_e (rad) of (5)."""
+    """One step's surfaces and desired heading: s1 (m/s) of (10), s2 (rad) of (16); ψ_d (rad, unwrapped)
+    and ψ̇_d (rad/s) of (4)."""
 
     s1: float
     s2: float
-    north_error: float
-    east_error: float
-    u_d: float
-    v_d: float
-    u_e: float
-    v_e: float
     psi_d: float
     psi_d_rate: float
-    psi_e: float
 
 
 @dataclass(frozen=True)
 class TrackingForces:
-    """One step's forces: τ_X (N), τ_N (N·m) after (22), their demands (15), (21) before it and
-    equivalent parts (12), (18), and whether (22) clipped either."""
+    """One step's forces: τ_X (N), τ_N (N·m) after (22) and their demands (15), (21) before it."""
 
     tau_x: float
     tau_n: float
     tau_x_demand: float
     tau_n_demand: float
-    tau_x_equivalent: float
-    tau_n_equivalent: float
-    saturated: bool
 
 
 def _floored_surge(u: float, min_surge: float) -> tuple[float, float]:
@@ -353,7 +342,7 @@ class UnderactuatedSmc:
         wdot_x, wdot_y = ax_d - p.k * xdot_e, ay_d - p.k * ydot_e
         u_d, v_d = w_x * cos_psi + w_y * sin_psi, -w_x * sin_psi + w_y * cos_psi
         u_d_dot = wdot_x * cos_psi + wdot_y * sin_psi + r * v_d
-        u_e, v_e = u - u_d, v - v_d
+        u_e = u - u_d
         # surge (10)-(15)
         s1 = u_e + p.surge_lambda * self._surge_integral
         tau_x_eq = m.m11 * (u_d_dot - p.surge_lambda * u_e) - m.m22 * v * r + m.d11 * u + m.d11q * abs(u) * u
@@ -384,8 +373,8 @@ class UnderactuatedSmc:
         tau_n_demand = tau_n_eq - p.yaw_gain * sat(s2 / p.yaw_layer)
         tau_x, tau_n, saturated = self.saturate(tau_x_demand, tau_n_demand)   # (22)
         self._errors = (u_e, psi_e, tau_x_demand, tau_n_demand)
-        self.surfaces = TrackingSurfaces(s1, s2, x_e, y_e, u_d, v_d, u_e, v_e, psi_d, psi_d_rate, psi_e)
-        self.last_forces = TrackingForces(tau_x, tau_n, tau_x_demand, tau_n_demand, tau_x_eq, tau_n_eq, saturated)
+        self.surfaces = TrackingSurfaces(s1, s2, psi_d, psi_d_rate)
+        self.last_forces = TrackingForces(tau_x, tau_n, tau_x_demand, tau_n_demand)
         return tau_x, tau_n, saturated
 
     def allocate(self, tau_x: float, tau_n: float, saturated: bool = False) -> ControlOutput:

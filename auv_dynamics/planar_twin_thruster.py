@@ -149,14 +149,6 @@ from auv_dynamics.dynamics import Dynamics, Forcing
 from auv_dynamics.vehicle import VehicleParams
 from auv_msgs_py.joints import ActuatorKind, Quantity
 
-#: kgf → N (standard gravity), for Guo's engineering units
-KGF = 9.80665
-#: Guo 2003 eq. (1) as published (§6), SI: I (kg m²), b (kg m² = N m s²), |d|max and Gu (N m)
-GUO_INERTIA = 24.13 * KGF
-GUO_DAMPING = 32.50 * KGF
-GUO_DISTURBANCE_MAX = 1.02 * KGF
-GUO_GU = 9.5 * KGF
-
 #: Added-mass and quadratic damping derivatives (dimensional, SI, Fossen's sign convention:
 #: negative), read from the vehicle data's ``hydrodynamics``.
 HYDRO_KEYS: tuple[str, ...] = ('Xudot', 'Yvdot', 'Zwdot', 'Kpdot', 'Mqdot', 'Nrdot', 'Xuu', 'Yvv', 'Nrr')

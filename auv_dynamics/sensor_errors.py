@@ -72,16 +72,6 @@ class ErrorProcess:
         self._walk_q = m.walk * math.sqrt(period)
         self._walk = [0.0] * n
 
-    @property
-    def offsets(self) -> tuple[float, ...]:
-        """The constant bias b_0 of each axis this run."""
-        return tuple(self._offset)
-
-    @property
-    def gains(self) -> tuple[float, ...]:
-        """1 + s of each axis this run."""
-        return tuple(self._gain)
-
     def apply(self, values: tuple[float, ...] | list[float]) -> tuple[float, ...]:
         """The measurement of the true ``values``; then the slow terms advance one sample."""
         n, noise = self._n, self._noise
