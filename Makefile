@@ -27,7 +27,7 @@ demo: venv
 	$(VENV)/bin/auv-sim run gao2012_3d --sea waves --analyze
 
 # everything CI runs: lint, types, the docs built strictly, every test
-test: lint docs
+test: lint typecheck docs
 	$(PY) -m pytest -q
 
 # the fast tier: no test marked slow or graph (each of those takes over ~2 s)

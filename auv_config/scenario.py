@@ -31,6 +31,7 @@ from auv_dynamics.disturbance import DisturbanceParams
 from auv_dynamics.plant import InitialState
 from auv_dynamics.sensors import SensorSpec
 from auv_dynamics.vehicle import VehicleParams
+from auv_msgs_py.frames import vec3
 from auv_msgs_py.node_kinds import KINDS, RECORDER
 
 SOURCES = ('open_loop', 'gnc')
@@ -162,11 +163,12 @@ def _initial(f: Fields, vehicle: VehicleParams) -> InitialState:
     pos = f.vector('position', 3, [0.0, 0.0, 0.0], low=-DISTANCE_M, high=DISTANCE_M)
     if not 0.0 <= pos[2] <= DEPTH_M:
         raise f.error('position', f'depth (third, NED down) must be >= 0 and <= {DEPTH_M:g}, got {pos[2]:g}')
+    u, v, w, p, q, r = f.vector('velocity', 6, [0.0] * 6, low=(-SPEED_MAX,) * 3 + (-TURN_RATE_MAX,) * 3,
+                                high=(SPEED_MAX,) * 3 + (TURN_RATE_MAX,) * 3)
     return InitialState(
-        position=pos,  # type: ignore[arg-type]
-        attitude=tuple(math.radians(a) for a in att),  # type: ignore[arg-type]
-        velocity=f.vector('velocity', 6, [0.0] * 6, low=(-SPEED_MAX,) * 3 + (-TURN_RATE_MAX,) * 3,  # type: ignore[arg-type]
-                          high=(SPEED_MAX,) * 3 + (TURN_RATE_MAX,) * 3),
+        position=vec3(pos),
+        attitude=vec3([math.radians(a) for a in att]),
+        velocity=(u, v, w, p, q, r),
         actuators=tuple(positions),
     )
 

@@ -28,6 +28,7 @@ from auv_config.files import config_dir, is_file, read_yaml
 from auv_config.sensors import parse_vehicle_sensors
 from auv_dynamics.models import MODELS, ModelClass
 from auv_dynamics.vehicle import ActuatorSpec, Limits, RigidBody, VehicleParams
+from auv_msgs_py.frames import vec3
 from auv_msgs_py.joints import ActuatorKind, Quantity
 
 LENGTH = (0.1, 1000.0)            # m
@@ -128,15 +129,16 @@ def _rigid_body(f: Fields) -> RigidBody:
         raise f.error('inertia', f'the inertia tensor must be positive definite, got eigenvalues '
                                  f'{", ".join(f"{e:g}" for e in eigenvalues)} kg m²')
     half = length / 2.0
+    (ixx, iyy, izz), (ixy, iyz, ixz) = moments, products
     return RigidBody(
         length=length,
         mass=mass,
         buoyancy=buoyancy,
         rho=rho,
         g=g,
-        r_g=f.vector('r_g', 3, low=-half, high=half),  # type: ignore[arg-type]
-        r_b=f.vector('r_b', 3, low=-half, high=half),  # type: ignore[arg-type]
-        inertia=(*moments, *products),  # type: ignore[arg-type]
+        r_g=vec3(f.vector('r_g', 3, low=-half, high=half)),
+        r_b=vec3(f.vector('r_b', 3, low=-half, high=half)),
+        inertia=(ixx, iyy, izz, ixy, iyz, ixz),
     )
 
 

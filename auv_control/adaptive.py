@@ -62,7 +62,8 @@ def robust_effort(regressor: np.ndarray, estimates: np.ndarray, error: float, ga
 
 def adaptation_rate(rates: np.ndarray, regressor: np.ndarray, error: float) -> np.ndarray:
     """â̇ = -P Yᵀ e, P = diag(rates) (the adaptation laws below (21) and (33))."""
-    return -rates * regressor * error
+    rate: np.ndarray = -rates * regressor * error
+    return rate
 
 
 def switching_gain_holds(switching_gain: float, disturbance_bound: float) -> bool:

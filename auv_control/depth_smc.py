@@ -131,7 +131,8 @@ class DepthSmc:
         self.params = params
         self.joint = joint
         self.design = SurfaceDesign.place(params.model, params.poles)
-        k, h = self.design.k.tolist(), self.design.h.tolist()
+        k: list[float] = self.design.k.tolist()
+        h: list[float] = self.design.h.tolist()
         xi = DivingState.INTEGRAL
         self._k, self._h = k[:xi], h[:xi]   # on [w, q, θ, D]
         self._k_xi, self._h_xi = (k[xi], h[xi]) if params.model.integral else (0.0, 0.0)

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from auv_dynamics.jit import njit
-from auv_dynamics.kinematics import Matrix3
+from auv_dynamics.kinematics import Matrix3, matrix3
 
 #: the frames a disturbance can be given in
 FRAMES = ('body', 'ned')
@@ -80,4 +80,4 @@ class Disturbance:
 
     def body(self, t: float, rot: Matrix3) -> list[float]:
         """τ_e(t) in the body frame (rot: body to NED)."""
-        return list(disturbance_body(float(t), tuple(tuple(float(v) for v in row) for row in rot), self.array))
+        return list(disturbance_body(float(t), matrix3(rot), self.array))

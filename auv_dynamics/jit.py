@@ -60,6 +60,7 @@ if COMPILED:
         """Caches this package's kernels, stamped with the whole package's source hash."""
 
         _stamp = _package_stamp()
+        _cache_path: str
 
         def __init__(self, py_func: Callable[..., Any], py_file: str) -> None:
             super().__init__(py_func, py_file)
@@ -87,7 +88,8 @@ if COMPILED:
         def from_function(cls, py_func: Callable[..., Any], py_file: str) -> _PackageCacheLocator | None:
             if Path(py_file).resolve().parent != _PACKAGE:
                 return None
-            return super().from_function(py_func, py_file)
+            located: _PackageCacheLocator | None = super().from_function(py_func, py_file)
+            return located
 
     caching.CacheImpl._locator_classes.insert(0, _PackageCacheLocator)
 
@@ -96,7 +98,7 @@ def njit(fn: F) -> F:
     """``fn`` compiled in nopython mode (cached, no fastmath), or ``fn`` itself without numba."""
     if not COMPILED:
         return fn
-    return numba.njit(cache=True, error_model='numpy')(fn)
+    return cast(F, numba.njit(cache=True, error_model='numpy')(fn))
 
 
 _INTERPRETED: dict[Any, Callable[..., Any]] = {}
@@ -109,7 +111,7 @@ def interpreted(fn: F) -> F:
         return fn
     clone = _INTERPRETED.get(fn)
     if clone is None:
-        py = fn.py_func
+        py = cast(Any, fn).py_func   # the Dispatcher's Python function
         namespace = dict(py.__globals__)
         clone = _INTERPRETED[fn] = types.FunctionType(py.__code__, namespace, py.__name__, py.__defaults__,
                                                       py.__closure__)

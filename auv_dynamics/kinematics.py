@@ -10,11 +10,18 @@ is the same function compiled (``auv_dynamics.jit``), for the plant's kernels.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from auv_dynamics.jit import njit
 
 Vector3 = tuple[float, float, float]
 Matrix3 = tuple[Vector3, Vector3, Vector3]
+
+
+def matrix3(rows: Sequence[Sequence[float]]) -> Matrix3:
+    """A 3×3 matrix (a list, an array) as three rows of three floats, as the kernels take it."""
+    (a, b, c), (d, e, f), (g, h, i) = rows
+    return (float(a), float(b), float(c)), (float(d), float(e), float(f)), (float(g), float(h), float(i))
 
 
 def rotation_matrix(phi: float, theta: float, psi: float) -> Matrix3:

@@ -56,7 +56,7 @@ from auv_msgs_py.joints import ActuatorKind, Quantity
 from auv_msgs_py.state import View
 
 #: Non-dimensional derivatives the model needs from the vehicle data's ``hydrodynamics``.
-HYDRO_KEYS: tuple[str, ...] = (
+HYDRO_KEYS: tuple[str, ...] = tuple((
     'Xpp Xqq Xrr Xpr Xudot Xwq Xvp Xvr Xqds Xqdb2 Xrdr Xvv Xww Xvdr Xwds Xwdb2 Xdsds Xdrdr '
     'Xqdsn Xwdsn Xdsdsn '
     'Ypdot Yrdot Ypq Yqr Yvdot Yp Yr Yvq Ywp Ywr Yv Yvw Ydr '
@@ -64,7 +64,7 @@ HYDRO_KEYS: tuple[str, ...] = (
     'Kpdot Krdot Kpq Kqr Kvdot Kp Kr Kvq Kwp Kwr Kv Kvw Kdb2 Kpn Kprop '
     'Mqdot Mpp Mpr Mrr Mwdot Muq Mvp Mvr Muw Mvv Mds Mdb2 Mqn Mwn Mdsn '
     'Npdot Nrdot Npq Nqr Nvdot Np Nr Nvq Nwp Nwr Nv Nvw Ndr Nprop'
-).split()
+).split())
 CROSS_FLOW_KEYS: tuple[str, ...] = ('cdy', 'cdz', 'section_height', 'section_width')
 PROPULSION_KEYS: tuple[str, ...] = ('k_eta', 'cd0', 'ct_scale')
 #: Joints in the order ``derivatives`` takes them: the fins' angles and the propeller's shaft speed.
@@ -138,7 +138,8 @@ def added_mass(params: VehicleParams) -> np.ndarray:
 
 def mass_matrix(params: VehicleParams) -> np.ndarray:
     """M = M_RB + M_A about the body origin, Fossen (2021) eq. (6.77)."""
-    return rigid_body_mass(params) + added_mass(params)
+    m: np.ndarray = rigid_body_mass(params) + added_mass(params)
+    return m
 
 
 def yaw_derivatives(params: VehicleParams) -> YawDerivatives:

@@ -33,13 +33,14 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, fields
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
 from auv_dynamics.kinematics import Matrix3, rotation_matrix
 from auv_dynamics.noise import GaussianStream
 from auv_dynamics.sensor_errors import ErrorModel, ErrorProcess
+from auv_msgs_py.frames import vec3
 from auv_msgs_py.state import NU, POSITION, View
 from auv_msgs_py.types import DepthReading, DvlReading, FixReading, ImuReading, Reading
 
@@ -208,8 +209,9 @@ class Imu:
         psi = x[_YAW]
         b, c = self.deviation
         (heading,) = self._heading.apply((psi + b * math.sin(psi) + c * math.cos(psi),))
-        return ImuReading((*self._attitude.apply((x[_ROLL], x[_PITCH])), heading), self._gyro.apply((p, q, r)),
-                          self._accel.apply((ax, ay, az)))
+        roll, pitch = self._attitude.apply((x[_ROLL], x[_PITCH]))
+        return ImuReading((roll, pitch, heading), vec3(self._gyro.apply((p, q, r))),
+                          vec3(self._accel.apply((ax, ay, az))))
 
 
 class Dvl:
@@ -252,7 +254,7 @@ class Dvl:
         u, v, w = x[_U], x[_V], x[_W]
         seen = (m[0][0] * u + m[1][0] * v + m[2][0] * w, m[0][1] * u + m[1][1] * v + m[2][1] * w,
                 m[0][2] * u + m[1][2] * v + m[2][2] * w)
-        return DvlReading(velocity=self._velocity.apply(seen))  # type: ignore[arg-type]
+        return DvlReading(velocity=vec3(self._velocity.apply(seen)))
 
 
 class PressureDepth:
@@ -272,8 +274,7 @@ def _position_back(body: Body, latency: float) -> tuple[float, float, float]:
     """The body's NED position ``latency`` s ago, to first order: p - L R ν."""
     x, rot = body.view(), body.rotation()
     u, v, w = x[_U], x[_V], x[_W]
-    return tuple([c - latency * (row[0] * u + row[1] * v + row[2] * w)  # type: ignore[return-value]
-                  for c, row in zip(x[POSITION], rot, strict=True)])
+    return vec3([c - latency * (row[0] * u + row[1] * v + row[2] * w) for c, row in zip(x[POSITION], rot, strict=True)])
 
 
 class Usbl:
@@ -294,7 +295,7 @@ class Usbl:
             return NO_FIX
         sigma = math.hypot(s.sigma, s.range_fraction * slant)
         spread = math.hypot(sigma, s.outlier_sigma) if outlier < s.outlier_probability else sigma
-        return FixReading(tuple([c + spread * n for c, n in zip(p, self._noise.take(3), strict=True)]), sigma)  # type: ignore[arg-type]
+        return FixReading(vec3([c + spread * n for c, n in zip(p, self._noise.take(3), strict=True)]), sigma)
 
 
 class Gps:
@@ -310,12 +311,12 @@ class Gps:
         if body.view()[_DOWN] > s.max_depth:
             return NO_FIX
         p = _position_back(body, s.latency)
-        return FixReading(tuple([c + s.sigma * n for c, n in zip(p, self._noise.take(3), strict=True)]), s.sigma)  # type: ignore[arg-type]
+        return FixReading(vec3([c + s.sigma * n for c, n in zip(p, self._noise.take(3), strict=True)]), s.sigma)
 
 
 Sensor = Imu | Dvl | PressureDepth | Usbl | Gps
 #: sensor kind → (spec class, model class): the sensors a vehicle can declare
-SENSOR_KINDS: dict[str, tuple[type[SensorSpec], Callable[[SensorSpec, np.random.Generator, Environment], Sensor]]] = {
+SENSOR_KINDS: dict[str, tuple[type[SensorSpec], Callable[..., Sensor]]] = {
     'imu': (ImuSpec, Imu),
     'dvl': (DvlSpec, Dvl),
     'depth': (DepthSpec, PressureDepth),
@@ -326,7 +327,8 @@ SENSOR_KINDS: dict[str, tuple[type[SensorSpec], Callable[[SensorSpec, np.random.
 
 def glitched(reading: Reading) -> Reading:
     """``reading`` with every value NaN (what a glitching sensor sends)."""
-    return type(reading)(**{f.name: _nan_like(getattr(reading, f.name)) for f in fields(reading)})
+    nans: dict[str, Any] = {f.name: _nan_like(getattr(reading, f.name)) for f in fields(reading)}
+    return type(reading)(**nans)
 
 
 def _nan_like(value: bool | float | tuple[float, ...]) -> bool | float | tuple[float, ...]:

@@ -43,7 +43,7 @@ from typing import NamedTuple
 import numpy as np
 
 from auv_dynamics.jit import njit
-from auv_dynamics.kinematics import Matrix3
+from auv_dynamics.kinematics import Matrix3, matrix3
 from auv_dynamics.vecmath import exp, sincos
 from auv_dynamics.waves import A_K_OMEGA, A_OMEGA, A_OMEGA2, AMPLITUDE, OMEGA, PHASE, K, WaveField
 
@@ -180,7 +180,6 @@ class HullInWaves:
 
     def forcing(self, pos_ned: Sequence[float], rot: Matrix3, vel_ned: Sequence[float], t: float) -> WaveForcing:
         """The waves at the hull at pose (pos, R_b^n), moving at ``vel_ned`` (m/s), at time t."""
-        matrix = tuple(tuple(float(v) for v in row) for row in rot)
-        r = hull_forcing(float(pos_ned[0]), float(pos_ned[1]), float(pos_ned[2]), matrix, float(vel_ned[0]),
+        r = hull_forcing(float(pos_ned[0]), float(pos_ned[1]), float(pos_ned[2]), matrix3(rot), float(vel_ned[0]),
                          float(vel_ned[1]), float(vel_ned[2]), float(t), self.field.components, self.params)
         return WaveForcing((r[0], r[1], r[2]), list(r[3:9]), r[9])

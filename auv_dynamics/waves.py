@@ -57,7 +57,8 @@ def jonswap(omega: np.ndarray, hs: float, tp: float, gamma: float) -> np.ndarray
     sigma = np.where(omega <= wp, 0.07, 0.09)
     a_gamma = 1.0 - 0.287 * math.log(gamma)
     pm = 5.0 / 16.0 * hs**2 * wp**4 * omega**-5.0 * np.exp(-1.25 * (wp / omega) ** 4)
-    return a_gamma * pm * gamma ** np.exp(-((omega - wp) ** 2) / (2.0 * sigma**2 * wp**2))
+    density: np.ndarray = a_gamma * pm * gamma ** np.exp(-((omega - wp) ** 2) / (2.0 * sigma**2 * wp**2))
+    return density
 
 
 class WaveField:
@@ -98,7 +99,8 @@ class WaveField:
         """Complex amplitudes a_i = A_i e^{i(φ_i - ω_i t)} at time t: ζ = Re Σ a_i e^{i k_i s}, and
         at depth d the horizontal velocity along β_w and the downward velocity are
         u_h = Re V, w_d = -Im V with V = Σ ω_i a_i e^{k_i z}, z = -d + i s (Airy, deep water)."""
-        return self.amplitude * np.exp(1j * (self.phase - self.omega * t))
+        a: np.ndarray = self.amplitude * np.exp(1j * (self.phase - self.omega * t))
+        return a
 
     def stokes_drift(self, depth: float) -> float:
         """Mean Lagrangian (Stokes) drift at ``depth`` along β_w, m/s: U_s = Σ ω_i k_i A_i² e^{-2 k_i d}

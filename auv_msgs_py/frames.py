@@ -22,6 +22,18 @@ MAP_NED_FRAME = 'map_ned'    # REP-156-style names for the marine frames
 BASE_FRD_FRAME = 'base_link_frd'
 
 
+def vec3(v: Sequence[float]) -> Vec3:
+    """A 3-vector of any sequence of three numbers."""
+    x, y, z = v
+    return x, y, z
+
+
+def quat(q: Sequence[float]) -> Quat:
+    """A quaternion (x y z w) of any sequence of four numbers."""
+    x, y, z, w = q
+    return x, y, z, w
+
+
 def wrap_angle(angle: float) -> float:
     """Wrap an angle to (-π, π]."""
     wrapped = math.fmod(angle + math.pi, 2.0 * math.pi)

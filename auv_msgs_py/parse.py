@@ -55,8 +55,8 @@ def imu_reading(orientation: Sequence[float], rates: Sequence[float], force: Seq
     and linear acceleration, or None if not finite."""
     if not all(map(math.isfinite, (*orientation, *rates, *force))):
         return None
-    return ImuReading(frames.quaternion_enu_to_attitude_ned(tuple(orientation)),  # type: ignore[arg-type]
-                      frames.flu_to_frd(tuple(rates)), frames.flu_to_frd(tuple(force)))  # type: ignore[arg-type]
+    return ImuReading(frames.quaternion_enu_to_attitude_ned(frames.quat(orientation)),
+                      frames.flu_to_frd(frames.vec3(rates)), frames.flu_to_frd(frames.vec3(force)))
 
 
 def dvl_reading(linear: Sequence[float], variance: float) -> DvlReading | None:
@@ -66,7 +66,7 @@ def dvl_reading(linear: Sequence[float], variance: float) -> DvlReading | None:
         return DvlReading((0.0, 0.0, 0.0), valid=False)
     if not all(map(math.isfinite, linear)):
         return None
-    return DvlReading(frames.flu_to_frd(tuple(linear)))  # type: ignore[arg-type]
+    return DvlReading(frames.flu_to_frd(frames.vec3(linear)))
 
 
 def fix_reading(position: Sequence[float], variance: float) -> FixReading | None:
@@ -76,7 +76,7 @@ def fix_reading(position: Sequence[float], variance: float) -> FixReading | None
         return FixReading((0.0, 0.0, 0.0), 0.0, valid=False)
     if not all(map(math.isfinite, (*position, variance))):
         return None
-    return FixReading(frames.enu_to_ned(tuple(position)), math.sqrt(variance))  # type: ignore[arg-type]
+    return FixReading(frames.enu_to_ned(frames.vec3(position)), math.sqrt(variance))
 
 
 def depth_reading(pressure: float) -> DepthReading | None:

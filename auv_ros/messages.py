@@ -87,8 +87,8 @@ def imu_cdr(t_ns: int, attitude: Sequence[float], rates: Sequence[float], specif
     return (cdr.Writer().header(t_ns, frames.BASE_FRAME)
             .doubles(frames.attitude_ned_to_quaternion_enu(*attitude))
             .doubles([roll, 0.0, 0.0, 0.0, pitch, 0.0, 0.0, 0.0, heading])
-            .doubles(frames.frd_to_flu(tuple(rates))).doubles(_diag3(rate_var))  # type: ignore[arg-type]
-            .doubles(frames.frd_to_flu(tuple(specific_force))).doubles(_diag3(accel_var))  # type: ignore[arg-type]
+            .doubles(frames.frd_to_flu(frames.vec3(rates))).doubles(_diag3(rate_var))
+            .doubles(frames.frd_to_flu(frames.vec3(specific_force))).doubles(_diag3(accel_var))
             .data())
 
 
@@ -107,7 +107,7 @@ def dvl_cdr(t_ns: int, velocity: Sequence[float], var: float, valid: bool = True
     for i in range(3):
         cov[7 * i] = var if valid else -1.0
     return (cdr.Writer().header(t_ns, frames.BASE_FRAME)
-            .doubles((*frames.frd_to_flu(tuple(velocity)), 0.0, 0.0, 0.0)).doubles(cov)  # type: ignore[arg-type]
+            .doubles((*frames.frd_to_flu(frames.vec3(velocity)), 0.0, 0.0, 0.0)).doubles(cov)
             .data())
 
 
@@ -129,7 +129,7 @@ def fix_cdr(t_ns: int, position: Sequence[float], sigma: float, valid: bool = Tr
     for i in range(6):
         cov[7 * i] = var if i < 3 else FIX_ORIENTATION_VAR
     return (cdr.Writer().header(t_ns, frames.MAP_FRAME)
-            .doubles((*frames.ned_to_enu(tuple(position)), 0.0, 0.0, 0.0, 1.0)).doubles(cov)  # type: ignore[arg-type]
+            .doubles((*frames.ned_to_enu(frames.vec3(position)), 0.0, 0.0, 0.0, 1.0)).doubles(cov)
             .data())
 
 
@@ -150,7 +150,7 @@ def depth(t_ns: int, pressure: float, var: float) -> FluidPressure:
 
 def current_cdr(t_ns: int, velocity_ned: Sequence[float]) -> bytes:
     """Water velocity at the vehicle, in the ENU map frame (Vector3Stamped), serialized."""
-    return cdr.Writer().header(t_ns, frames.MAP_FRAME).doubles(frames.ned_to_enu(tuple(velocity_ned))).data()  # type: ignore[arg-type]
+    return cdr.Writer().header(t_ns, frames.MAP_FRAME).doubles(frames.ned_to_enu(frames.vec3(velocity_ned))).data()
 
 
 def current(t_ns: int, velocity_ned: Sequence[float]) -> Vector3Stamped:

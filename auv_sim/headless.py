@@ -82,7 +82,9 @@ def run_headless(scenario: Scenario, duration: float | None = None, wall_budget:
     guidance: RecordSeries[GuidanceOutput] = RecordSeries(GuidanceOutput, steps + 1)
     diagnostics: dict[str, RecordSeries[Any]] = {}
     navigator = loop.navigation.navigator if loop is not None else None
-    has_cov = navigator is not None and navigator.position_covariance() is not None
+    covariance = None   # the navigator's horizontal position covariance, if it keeps one
+    if navigator is not None and navigator.position_covariance() is not None:
+        covariance = navigator.position_covariance
     complete = False
     aborted: str | None = None
     over_budget = False
@@ -106,8 +108,8 @@ def run_headless(scenario: Scenario, duration: float | None = None, wall_budget:
                 mission_over = True
                 break
             nav[k, :SIZE] = out.nav
-            if has_cov:
-                nav[k, SIZE:] = navigator.position_covariance()  # type: ignore[union-attr]
+            if covariance is not None:
+                nav[k, SIZE:] = covariance()
             guidance.append(tk, g)
             for plane, law_out in out.outputs.items():
                 if law_out.diagnostics is not None:

@@ -179,7 +179,7 @@ def test_the_same_seed_gives_the_same_errors() -> None:
     body = Body([1.5, 0.0, 0.0, 0.0, 0.0, 0.01, 0.0, 0.0, 5.0, 0.0, 0.0, 0.3])
 
     def run(seed: int) -> list:
-        imu = Imu(spec, np.random.default_rng(seed), ENV)  # type: ignore[arg-type]
+        imu = Imu(spec, np.random.default_rng(seed), ENV)
         return [imu.read(body) for _ in range(50)]
 
     assert run(4) == run(4) and run(4) != run(5)
@@ -191,7 +191,7 @@ def test_the_suites_load_and_are_ordered_by_grade() -> None:
     for kind, quantity in (('imu', 'heading'), ('imu', 'gyro'), ('dvl', 'velocity'), ('depth', 'pressure')):
         errors = [getattr(preset_spec(p, kind), quantity).variance() for p in grades]
         assert errors == sorted(errors), (kind, quantity, errors)
-    scales = [preset_spec(p, 'dvl').velocity.scale_sigma for p in grades]  # type: ignore[union-attr]
+    scales = [preset_spec(p, 'dvl').velocity.scale_sigma for p in grades]
     assert scales == sorted(scales)
 
 
