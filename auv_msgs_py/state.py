@@ -34,12 +34,8 @@ class View(IntEnum):
 SIZE = len(View)
 #: names of the view's entries, in order
 NAMES: tuple[str, ...] = tuple(m.name.lower() for m in View)
-#: slices of the view: body velocity ν (linear, angular) and pose η (position, horizontal
-#: position, attitude)
+#: slices of the view: the body velocity ν, the pose η, its position and its horizontal position
 NU = slice(View.U, View.R + 1)
-LINEAR = slice(View.U, View.W + 1)
-ANGULAR = slice(View.P, View.R + 1)
 ETA = slice(View.NORTH, View.YAW + 1)
 POSITION = slice(View.NORTH, View.DOWN + 1)
 HORIZONTAL = slice(View.NORTH, View.EAST + 1)
-ATTITUDE = slice(View.ROLL, View.YAW + 1)
