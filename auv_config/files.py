@@ -71,7 +71,7 @@ class _Loader(yaml.SafeLoader):
         try:
             if self._depth > MAX_DEPTH:
                 raise ComposerError(None, None, f'nested too deeply (more than {MAX_DEPTH} levels)',
-                                    self.peek_event().start_mark)  # type: ignore[no-untyped-call]  (untyped in the stubs)
+                                    self.peek_event().start_mark)  # type: ignore[no-untyped-call]  # untyped in the stubs
             return super().compose_node(parent, index)
         finally:
             self._depth -= 1
