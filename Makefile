@@ -26,13 +26,16 @@ $(DOCS_STAMP): requirements-docs.txt $(STAMP)
 demo: venv
 	$(VENV)/bin/auv-sim run gao2012_3d --sea waves --analyze
 
+# tests run on every core, a test module to a worker (its module fixtures computed once)
+PYTEST := $(PY) -m pytest -q -n auto --dist loadfile
+
 # everything CI runs: lint, types, the docs built strictly, every test
 test: lint typecheck docs
-	$(PY) -m pytest -q
+	$(PYTEST)
 
 # the fast tier: no test marked slow or graph (each of those takes over ~2 s)
 test-quick: venv
-	$(PY) -m pytest -q -m "not slow and not graph"
+	$(PYTEST) -m "not slow and not graph"
 
 lint: venv
 	$(PY) -m ruff check .
