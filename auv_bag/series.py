@@ -45,9 +45,13 @@ class RecordSeries(Generic[R]):
         self._n = 0
         self._t = np.empty(self._capacity)
         self._columns: dict[str, np.ndarray] = {}
-        #: per column: the index of its field in the record's values, its name, its enum's codes
-        #: (None: stored as is) and its width (a numbered field's is checked on every record)
-        self._plan: list[tuple[int, str, dict[Enum, int] | None, int]] = []
+        #: per column: the index of its field in the record's values, its name and its enum's codes
+        #: (None: stored as is)
+        self._plan: list[tuple[int, str, dict[Enum, int] | None]] = []
+        #: the numbered fields (index in the values, width), whose length every record must keep
+        self._widths: list[tuple[int, int]] = []
+        #: the plan bound to the current column arrays (index, column, codes), rebound on growth
+        self._writes: list[tuple[int, np.ndarray, dict[Enum, int] | None]] = []
 
     def _allocate(self, first: R) -> None:
         """Lay out the columns from the first record (a numbered field's length is its)."""
@@ -62,7 +66,13 @@ class RecordSeries(Generic[R]):
                 self._columns[name] = np.full(shape, np.nan)
             else:
                 self._columns[name] = np.full(shape, '' if kind is str else 0, dtype=_DTYPES[kind])
-            self._plan.append((index[name], name, codes, width))
+            self._plan.append((index[name], name, codes))
+            if width:
+                self._widths.append((index[name], width))
+        self._bind()
+
+    def _bind(self) -> None:
+        self._writes = [(i, self._columns[name], codes) for i, name, codes in self._plan]
 
     def append(self, t: float, record: R) -> bool:
         """Add ``record`` stamped ``t``; False (nothing added) if a numbered field's length is not the
@@ -70,15 +80,15 @@ class RecordSeries(Generic[R]):
         if not self._plan:
             self._allocate(record)
         values = self._codec.values(record)
-        if any(width and len(values[i]) != width for i, _, _, width in self._plan):
-            return False
+        for i, width in self._widths:
+            if len(values[i]) != width:
+                return False
         if self._n == self._capacity:
             self._grow()
         k = self._n
         self._t[k] = t
-        columns = self._columns
-        for i, name, codes, _ in self._plan:
-            columns[name][k] = values[i] if codes is None else codes[values[i]]
+        for i, column, codes in self._writes:
+            column[k] = values[i] if codes is None else codes[values[i]]
         self._n = k + 1
         return True
 
@@ -87,6 +97,7 @@ class RecordSeries(Generic[R]):
         self._t = np.resize(self._t, self._capacity)
         for name, col in self._columns.items():
             self._columns[name] = np.resize(col, (self._capacity, *col.shape[1:]))
+        self._bind()
 
     def __len__(self) -> int:
         return self._n
@@ -111,6 +122,7 @@ class RecordSeries(Generic[R]):
 
     def _select(self, rows: np.ndarray) -> RecordSeries[R]:
         out: RecordSeries[R] = RecordSeries(self.kind, len(rows))
-        out._n, out._t, out._plan = len(rows), self.t[rows], self._plan
+        out._n, out._t, out._plan, out._widths = len(rows), self.t[rows], self._plan, self._widths
         out._columns = {name: col[:self._n][rows] for name, col in self._columns.items()}
+        out._bind()
         return out
