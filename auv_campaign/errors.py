@@ -12,3 +12,7 @@ class SpecError(ConfigError):
 
 class CampaignError(Exception):
     """A campaign that cannot start or report (its results directory, its results file)."""
+
+
+class StoreFull(CampaignError):
+    """The disk under a campaign's results is full: the campaign stops with the rows it wrote."""

@@ -27,9 +27,11 @@ from matplotlib.figure import Figure
 
 from auv_campaign.errors import CampaignError
 from auv_campaign.metrics import METRICS
-from auv_campaign.results import SPEC_KEY, read_results
+from auv_campaign.results import IDENTITY, SPEC_KEY, read_results
 from auv_campaign.runs import repeat_command
 from auv_campaign.worker import OUTCOMES
+from auv_config.fields import Fields
+from auv_config.gnc import PLANES
 
 #: runs listed as the worst of each group
 WORST = 3
@@ -163,15 +165,51 @@ def _box_figure(groups: Sequence[Group], metric: str, path: Path) -> None:
     fig.savefig(path, dpi=110)
 
 
+def report_spec(table: Any, where: str) -> dict[str, Any]:
+    """The report settings a results table carries, checked (``auv_campaign.spec.report_settings``
+    wrote them): a file another program wrote or edited is one line naming what is wrong."""
+    raw = (table.schema.metadata or {}).get(SPEC_KEY)
+    if raw is None:
+        raise CampaignError(f'{where}: no campaign spec in its metadata: not written by `auv-sim campaign`')
+    try:
+        data = json.loads(raw)
+    except ValueError as exc:
+        raise CampaignError(f'{where}: its campaign metadata is not JSON ({exc})') from exc
+    f = Fields(data, f'{where}: metadata')
+    seas = f.raw('seas')
+    if not isinstance(seas, list) or not all(isinstance(x, str) for x in seas):
+        raise f.error('seas', 'must be a list of sea names')
+    spec = {'name': f.string('name'), 'description': f.string('description', ''), 'cross': f.boolean('cross', False),
+            'seas': seas, 'headline': _metrics(f, 'headline', f.raw('headline')),
+            'thresholds': {m: f.sub('thresholds').number(m) for m in _metrics(f, 'thresholds',
+                                                                                list(f.sub('thresholds', {}).data))},
+            'table': {p: _metrics(f, f'table.{p}', v) for p, v in f.sub('table', {}).data.items()}}
+    if not spec['headline']:
+        raise f.error('headline', 'must list at least one metric')
+    if unknown := sorted(set(spec['table']) - set(PLANES)):
+        raise f.error('table', f'{unknown[0]} is not a plane; planes: {", ".join(PLANES)}')
+    if missing := [c for c in IDENTITY if c not in table.column_names]:
+        raise CampaignError(f'{where}: not a campaign results file (no {", ".join(missing)} column)')
+    if table.num_rows == 0:
+        raise CampaignError(f'{where}: holds no runs: nothing to report')
+    return spec
+
+
+def _metrics(f: Fields, key: str, names: Any) -> list[str]:
+    """``names`` checked as a list of known metrics."""
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise f.error(key, 'must be a list of metric names')
+    if unknown := [n for n in names if n not in METRICS]:
+        raise f.error(key, f'unknown metric {unknown[0]!r}; known: {", ".join(METRICS)}')
+    return names
+
+
 def campaign_report(results: Path, out: Path | None = None, fmt: str = 'png') -> Path:
     """Write ``campaign.md`` and its figures beside ``results`` (or into ``out``); return the report's path."""
     if fmt not in ('png', 'svg'):
         raise CampaignError(f'--format: must be png or svg, got {fmt!r}')
     table = read_results(results)
-    meta = (table.schema.metadata or {}).get(SPEC_KEY)
-    if meta is None:
-        raise CampaignError(f'{results}: no campaign spec in its metadata: not written by `auv-sim campaign`')
-    spec = json.loads(meta)
+    spec = report_spec(table, str(results))
     rows = table.to_pylist()
     out = out if out is not None else results.parent
     out.mkdir(parents=True, exist_ok=True)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import zlib
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -61,16 +61,13 @@ def model_error_factors(draw: ModelErrorDraw, seed: int) -> dict[str, float]:
     return out
 
 
-def expand(spec: CampaignSpec) -> list[RunSpec]:
-    """Every run the spec lists, in a stable order (variant, sea, grid point, seed)."""
-    runs = []
-    points = spec.grid_points()
+def expand(spec: CampaignSpec) -> Iterator[RunSpec]:
+    """Every run the spec lists, one after the other in a stable order (variant, sea, grid point,
+    seed): a campaign of a million runs starts flying the first while the rest are still unlisted."""
     for variant in spec.variants:
         for sea in spec.seas:
-            for point in points:
+            for point in spec.grid_points():
                 for seed in spec.seeds:
                     factors = model_error_factors(spec.model_error, seed) if spec.model_error is not None else {}
-                    runs.append(RunSpec(variant.scenario, sea, seed, run_sets(spec, variant, point, factors),
-                                        point, factors, variant.swap,
-                                        spec.wall_budget))
-    return runs
+                    yield RunSpec(variant.scenario, sea, seed, run_sets(spec, variant, point, factors), point,
+                                  factors, variant.swap, spec.wall_budget)

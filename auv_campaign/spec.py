@@ -26,9 +26,11 @@ so a field the scenarios reject is reported before any run starts, in the scenar
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import json
-from collections.abc import Mapping, Sequence
+import math
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -41,7 +43,7 @@ from auv_config.files import config_dir, is_file, read_yaml
 from auv_config.gnc import PLANES
 from auv_config.model_error import FACTOR
 from auv_config.overrides import SOURCE_KEYS, TOP_KEYS
-from auv_config.scenario import NAME, load_scenario
+from auv_config.scenario import NAME, load_scenario, scenario_path
 
 #: the most runs one campaign may list
 MAX_RUNS = 1_000_000
@@ -83,7 +85,7 @@ class CampaignSpec:
     description: str
     variants: tuple[Variant, ...]
     seas: tuple[str, ...]
-    seeds: tuple[int, ...]
+    seeds: Sequence[int]          # a range for {first, count}: never expanded into a list
     grid: Mapping[str, tuple[Any, ...]]
     model_error: ModelErrorDraw | None
     wall_budget: float
@@ -94,15 +96,17 @@ class CampaignSpec:
     table: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: dict(DEFAULT_TABLE))
     source: str = ''
 
-    def grid_points(self) -> list[dict[str, Any]]:
-        """Every combination of the grid's values (one empty point without a grid)."""
+    def grid_points(self) -> Iterator[dict[str, Any]]:
+        """Every combination of the grid's values, one after the other (one empty point without a grid)."""
         keys = list(self.grid)
-        return [dict(zip(keys, values, strict=True)) for values in itertools.product(*self.grid.values())]
+        for values in itertools.product(*self.grid.values()):
+            yield dict(zip(keys, values, strict=True))
 
     @property
     def size(self) -> int:
-        """How many runs the spec lists."""
-        return len(self.variants) * len(self.seas) * len(self.grid_points()) * len(self.seeds)
+        """How many runs the spec lists (counted, not listed)."""
+        grid = math.prod(len(values) for values in self.grid.values())
+        return len(self.variants) * len(self.seas) * grid * len(self.seeds)
 
 
 def spec_path(name_or_path: str) -> Path:
@@ -123,11 +127,13 @@ def grid_key(key: str) -> str:
     return f'controllers.{key}' if first in PLANES else key
 
 
-def _seeds(f: Fields) -> tuple[int, ...]:
+def _seeds(f: Fields) -> Sequence[int]:
     raw = f.raw('seeds')
     if isinstance(raw, list):
         if not raw:
             raise f.error('seeds', 'must list at least one seed')
+        if len(raw) > MAX_RUNS:
+            raise f.error('seeds', f'lists {len(raw)} seeds; a campaign has at most {MAX_RUNS} runs')
         seeds = tuple(Fields({'seed': s}, f.where(f'seeds[{i}]')).integer('seed', high=2**32 - 1)
                       for i, s in enumerate(raw))
         if len(set(seeds)) != len(seeds):
@@ -136,8 +142,8 @@ def _seeds(f: Fields) -> tuple[int, ...]:
     sf = f.sub('seeds')
     sf.only(('first', 'count'))
     first = sf.integer('first', 0, high=2**32 - 1)
-    count = sf.integer('count', low=1, high=2**32 - first)
-    return tuple(range(first, first + count))
+    count = sf.integer('count', low=1, high=min(2**32 - first, MAX_RUNS))
+    return range(first, first + count)
 
 
 def _grid(f: Fields) -> dict[str, tuple[Any, ...]]:
@@ -291,6 +297,22 @@ def report_settings(spec: CampaignSpec) -> dict[str, Any]:
     return {'name': spec.name, 'description': spec.description, 'source': spec.source, 'cross': spec.cross,
             'seas': list(spec.seas), 'headline': list(spec.headline), 'thresholds': dict(spec.thresholds),
             'table': {plane: list(names) for plane, names in spec.table.items()}}
+
+
+def spec_hash(spec: CampaignSpec) -> str:
+    """The identity of what ``spec`` flies (SHA-256, hex): every field that makes its runs (the
+    scenarios with the text of their files, seas, seeds, grid, model error, budget, duration),
+    not the report's settings (headline, thresholds, table, description), which may change over
+    the same results."""
+    seeds: Any = ({'first': spec.seeds.start, 'count': len(spec.seeds)} if isinstance(spec.seeds, range)
+                  else list(spec.seeds))
+    files = {v.scenario: hashlib.sha256(scenario_path(v.scenario).read_bytes()).hexdigest() for v in spec.variants}
+    what = {'name': spec.name, 'variants': [[v.scenario, v.swap] for v in spec.variants], 'files': files,
+            'seas': list(spec.seas), 'seeds': seeds, 'grid': {k: list(v) for k, v in spec.grid.items()},
+            'model_error': None if spec.model_error is None else [spec.model_error.percent,
+                                                                  list(spec.model_error.coefficients)],
+            'wall_budget': spec.wall_budget, 'duration': spec.duration}
+    return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()
 
 
 def load_spec(name_or_path: str) -> CampaignSpec:

@@ -72,12 +72,15 @@ def _parser() -> argparse.ArgumentParser:
     camp = sub.add_parser('campaign', help='many headless runs (seeds, seas, grids, model error) on Dask, '
                                            'results in Parquet, and their report')
     camp.add_argument('spec', help='a campaign spec: a name under config/campaigns/ or a path to a YAML file')
-    camp.add_argument('--out', type=Path, help='results directory (default runs/campaigns/<name>/); '
+    camp.add_argument('--out', help='results directory (default runs/campaigns/<name>/); '
                                                'a campaign started again there skips the runs it holds')
     camp.add_argument('--scheduler', metavar='ADDRESS', help='an existing Dask scheduler (tcp://host:8786) '
                                                              'instead of the embedded local cluster')
-    camp.add_argument('--workers', type=int, help='worker processes of the embedded cluster (default: one per core)')
+    camp.add_argument('--workers', type=int,
+                      help='worker processes of the embedded cluster (default and most: one per core)')
     camp.add_argument('--quiet', action='store_true', help='no progress bar')
+    camp.add_argument('--new', action='store_true', help='start afresh where --out holds the results of another '
+                                                         'spec (they are moved to --out/previous-<time>/)')
     rep = sub.add_parser('campaign-report', help='rebuild the report of a campaign from its results file')
     rep.add_argument('results', type=Path, help='a campaign\'s results.parquet')
     rep.add_argument('--out', type=Path, help='output directory (default: beside the results)')
@@ -105,31 +108,58 @@ def _compare(bags: list[Path], out: Path, fmt: str) -> int:
 
 
 def _campaign(args: argparse.Namespace) -> int:
-    from auv_campaign.engine import run_campaign
-    from auv_campaign.report import campaign_report
+    from auv_campaign.engine import run_campaign, scheduler_address
     from auv_campaign.spec import load_spec
 
     if args.workers is not None and args.scheduler is not None:
         raise LaunchError('--workers sizes the embedded cluster: drop it with --scheduler')
-    if args.workers is not None and not 1 <= args.workers <= 256:
-        raise LaunchError(f'--workers: must be an integer in [1, 256], got {args.workers}')
+    if args.scheduler is not None:
+        scheduler_address(args.scheduler)
+    if args.out is not None and not args.out.strip():
+        raise LaunchError('--out: must name a directory, got an empty path')
+    workers = _workers(args.workers)
     spec = load_spec(args.spec)
-    out = args.out if args.out is not None else Path('runs') / 'campaigns' / spec.name
-    where = args.scheduler or f'a local cluster of {args.workers or os.cpu_count()} workers'
+    out = Path(args.out) if args.out is not None else Path('runs') / 'campaigns' / spec.name
+    where = args.scheduler or f'a local cluster of {workers} worker{"s" if workers > 1 else ""}'
     print(f'campaign {spec.name}: {spec.size} runs on {where}, results in {out}', flush=True)
-    try:
-        summary = run_campaign(spec, out, scheduler=args.scheduler, workers=args.workers, progress=not args.quiet)
-    except KeyboardInterrupt:
-        print(f'auv-sim: campaign interrupted; its finished runs are in {out / "results.parquet"}: '
-              'start it again to resume', file=sys.stderr)
-        return 130
+    summary = run_campaign(spec, out, scheduler=args.scheduler, workers=workers, progress=not args.quiet,
+                           new=args.new)
     print(f'runs        : {summary.flown} flown now ({summary.failed} failed), {summary.skipped} already recorded, '
           f'{summary.total} in all')
     if summary.flown:
         print(f'speed       : {summary.sim_time:.0f} s simulated in {summary.wall_time:.1f} s wall '
               f'({summary.real_time_factor:.0f}x real time, all workers)')
-    print(f'results     : {summary.results}')
-    print(f'report      : {campaign_report(summary.results)}')
+    if summary.results.exists():
+        print(f'results     : {summary.results}')
+    if summary.stopped:
+        print(f'auv-sim: campaign {summary.stopped}; its finished runs are kept in {out}: start it again to resume',
+              file=sys.stderr)
+        return 128 + summary.signal if summary.signal is not None else 1
+    return _campaign_report(summary.results, None, 'png')
+
+
+def _workers(asked: int | None) -> int:
+    """The embedded cluster's worker processes: as asked, at most one per core (a warning if capped)."""
+    cores = os.cpu_count() or 1
+    if asked is None:
+        return cores
+    if asked < 1:
+        raise LaunchError(f'--workers: must be an integer in [1, {cores}] (the cores), got {asked}')
+    if asked > cores:
+        print(f'auv-sim: --workers {asked} is more than the {cores} cores: using {cores}', file=sys.stderr)
+    return min(asked, cores)
+
+
+def _campaign_report(results: Path, out: Path | None, fmt: str) -> int:
+    """Write a campaign's report; a disk that will not take it is one line, exit 1 (the results stay)."""
+    from auv_campaign.report import campaign_report
+
+    try:
+        print(f'report      : {campaign_report(results, out, fmt)}')
+    except OSError as exc:
+        print(f'auv-sim: campaign-report: cannot write the report beside {results} ({exc.strerror or exc}); '
+              'the results are intact', file=sys.stderr)
+        return 1
     return 0
 
 
@@ -247,10 +277,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == 'campaign':
             return _campaign(args)
         if args.command == 'campaign-report':
-            from auv_campaign.report import campaign_report
-
-            print(f'report      : {campaign_report(args.results, args.out, args.format)}')
-            return 0
+            return _campaign_report(args.results, args.out, args.format)
         return _run(args)
     except ERRORS as exc:
         print(f'auv-sim: {exc}', file=sys.stderr)

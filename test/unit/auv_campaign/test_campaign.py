@@ -70,7 +70,7 @@ def test_campaign_on_the_embedded_cluster(campaign: Path, tmp_path: Path) -> Non
         assert doomed['outcome'] == 'failed' and doomed['reason'].startswith('ConfigError: scenario.vehicle: ')
         assert 'hm1.yaml' in doomed['reason']
     # a row is the run flown alone, here, to the last digit of every metric
-    alone = execute(expand(spec)[2], spec.name)
+    alone = execute(list(expand(spec))[2], spec.name)
     cluster = rows[alone['run_id']]
     compared = [k for k in alone if k not in NOT_COMPARED]
     assert set(compared) <= set(cluster)
@@ -113,7 +113,7 @@ def test_interrupted_campaign_keeps_its_rows_and_resumes(campaign: Path, tmp_pat
 
 
 def test_a_run_over_its_wall_budget_is_recorded_so(campaign: Path) -> None:
-    run = expand(load_spec(str(campaign)))[2]                     # the S-route, 12 s of sim time
+    run = list(expand(load_spec(str(campaign))))[2]                     # the S-route, 12 s of sim time
     row = execute(type(run)(**{**run.__dict__, 'wall_budget': 1e-3}), 'mini')
     assert row['outcome'] == 'over_budget' and row['reason'].startswith('over its wall budget of 0.001 s')
     assert row['sim_time'] < 12.0
@@ -127,6 +127,6 @@ def test_a_run_whose_plant_diverges_is_failed(campaign: Path, monkeypatch: pytes
         raise DivergenceError('plant state diverged at t = 3.000 s: nan')
 
     monkeypatch.setattr(worker, 'run_headless', diverge)
-    row = execute(expand(load_spec(str(campaign)))[0], 'mini')
+    row = execute(next(expand(load_spec(str(campaign)))), 'mini')
     assert row['outcome'] == 'failed'
     assert row['reason'] == 'DivergenceError: plant state diverged at t = 3.000 s: nan'

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 from typing import Any
@@ -27,7 +28,7 @@ def spec(**changes: Any) -> Any:
     ({'sea': ['calm']}, 'campaign c.sea: unknown field; allowed: name, description, scenarios, cross'),
     ({'seeds': []}, 'campaign c.seeds: must list at least one seed'),
     ({'seeds': [1, 1]}, 'campaign c.seeds: lists a seed twice: [1, 1]'),
-    ({'seeds': {'first': 3, 'count': 0}}, 'campaign c.seeds.count: must be an integer in [1, 4294967293], got 0'),
+    ({'seeds': {'first': 3, 'count': 0}}, 'campaign c.seeds.count: must be an integer in [1, 1000000], got 0'),
     ({'seeds': [1, -2]}, 'campaign c.seeds[1].seed: must be an integer in [0, 4294967295], got -2'),
     ({'scenarios': []}, 'campaign c.scenarios: must be a non-empty list of scenario names or files, got []'),
     ({'headline': ['cte']}, "campaign c.headline: unknown metric 'cte'; known: mission_time"),
@@ -73,7 +74,7 @@ def test_run_list_is_the_product_with_stable_ids() -> None:
     s = parse_spec({**BASE, 'scenarios': ['gao2012_s_route'], 'seas': ['calm', 'current'],
                     'grid': {'heading.lam': [0.05, 0.1]},
                     'model_error': {'percent': 10, 'coefficients': ['hydrodynamics.Nr', 'hydrodynamics.Ndr']}}, 'c')
-    runs = expand(s)
+    runs = list(expand(s))
     assert len(runs) == s.size == 1 * 2 * 2 * 2
     assert len({r.run_id for r in runs}) == len(runs)
     assert [r.run_id for r in expand(s)] == [r.run_id for r in runs]
@@ -128,7 +129,7 @@ def test_a_grid_of_whole_sections_is_recorded_as_json_and_grouped_by_its_point()
     from auv_campaign.report import _groups
     from auv_campaign.worker import identity
 
-    runs = expand(load_spec('navigation'))
+    runs = list(expand(load_spec('navigation')))
     rows = [identity(r, 'navigation') for r in runs[:40]]
     assert rows[0]['param.sensors'] == '{"preset": "nav_grade", "usbl": {}}'
     labels = [g.label for g in _groups([{**r, 'sea': r['sea']} for r in rows])]
@@ -140,7 +141,8 @@ def test_a_grid_of_whole_sections_is_recorded_as_json_and_grouped_by_its_point()
 @pytest.mark.parametrize(('argv', 'message'), [
     (['campaign', 'nope'], "auv-sim: campaign 'nope': no such file or shipped campaign; shipped: cross_table, "
                            'gao2012_monte_carlo, navigation\n'),
-    (['campaign', 'cross_table', '--workers', '0'], 'auv-sim: --workers: must be an integer in [1, 256], got 0\n'),
+    (['campaign', 'cross_table', '--workers', '0'],
+     f'auv-sim: --workers: must be an integer in [1, {os.cpu_count()}] (the cores), got 0\n'),
     (['campaign', 'cross_table', '--workers', '2', '--scheduler', 'tcp://h:8786'],
      'auv-sim: --workers sizes the embedded cluster: drop it with --scheduler\n'),
     (['campaign-report', 'missing.parquet'], 'auv-sim: missing.parquet: not a readable campaign results file'),
