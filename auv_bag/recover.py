@@ -1,6 +1,7 @@
 """Recover a rosbag2 MCAP bag whose recorder died before ``BagWriter.close()`` (SIGKILL, the OOM
 killer, a crash): no metadata.yaml, and an MCAP file without summary or footer that
-``rosbags.highlevel.AnyReader`` will not open.
+``rosbags.highlevel.AnyReader`` will not open; or a bag with damaged chunks (flipped bits on a
+disk or in a copy), which the readers give up on at the first of them.
 
 Modelled on ``ros2 bag reindex`` (rosbag2), which rebuilds a bag's metadata.yaml from its storage
 files. Here the storage file itself needs repair too: ``reindex`` reads the MCAP sequentially up
@@ -10,11 +11,20 @@ into a complete MCAP — summary, indexes, the ``rosbag2`` metadata record — a
 metadata.yaml with the same functions ``BagWriter.close`` uses. The bag's custom_data comes back
 from the ``auv_gnc`` metadata record ``BagWriter`` writes at the start.
 
+A chunk whose record is whole but whose content is not — it will not decompress, fails its CRC,
+or holds a malformed record — is dropped and the scan goes on past it (its length is outside the
+compressed data), so every intact chunk before and after it is recovered; the messages it held
+are counted from the message indexes that follow it. The schemas and channels of a complete file
+come from its summary first, so a damaged first chunk (where the writer put them) loses no more
+than its own messages. ``Reindexed.describe`` names each dropped chunk and why.
+
 Nothing is deleted: the damaged MCAP is kept beside the new one as ``<name>.mcap.damaged`` (an
-metadata.yaml that was there as ``metadata.yaml.damaged``). An intact bag is refused with
-``BagRecoveryError`` ("already intact"); call ``bag_state`` first to tell the cases apart. A bag
-whose MCAP is complete but whose metadata.yaml is missing or unreadable gets a new metadata.yaml
-only, as ``ros2 bag reindex`` does. Only one-file bags (what ``BagWriter`` writes) are handled.
+metadata.yaml that was there as ``metadata.yaml.damaged``). An intact bag (every chunk readable)
+is refused with ``BagRecoveryError`` ("already intact"). A bag whose MCAP is complete but whose
+metadata.yaml is missing or unreadable gets a new metadata.yaml only, as ``ros2 bag reindex``
+does. Only one-file bags (what ``BagWriter`` writes) are handled. ``bag_state`` tells a killed
+recorder's bag from a finished one without decompressing anything; ``damaged_chunks`` finds the
+damaged chunks of a complete one.
 """
 
 from __future__ import annotations
@@ -33,7 +43,8 @@ from mcap.exceptions import McapError
 from mcap.opcode import Opcode
 from mcap.reader import make_reader
 from mcap.records import Attachment, Channel, Chunk, Header, McapRecord, Message, Metadata, Schema
-from mcap.stream_reader import breakup_chunk
+from mcap.stream_reader import CRCValidationError, breakup_chunk
+from mcap.summary import Summary
 from mcap.writer import MCAP0_MAGIC, Writer
 from zstandard import ZstdError
 
@@ -48,9 +59,25 @@ BagState = Literal['ok', 'damaged', 'missing']
 _PREFIX = struct.Struct('<BQ')   # record opcode, body length
 _OPCODES = frozenset(Opcode)
 _USER_OPCODES = 0x80             # 0x80-0xff: user records, skipped; below: the spec's
-#: the top-level records worth copying; indexes, statistics and summary records are rebuilt
+_INDEX_HEAD = 2 + 4              # a message index record: channel id, entries' length, then the entries
+_INDEX_ENTRY = 8 + 8             # one entry: log time, offset
+#: the top-level records worth copying besides chunks; indexes, statistics and summary records are rebuilt
 _READERS = {Opcode.HEADER: Header.read, Opcode.SCHEMA: Schema.read, Opcode.CHANNEL: Channel.read,
-            Opcode.METADATA: Metadata.read, Opcode.ATTACHMENT: Attachment.read, Opcode.CHUNK: Chunk.read}
+            Opcode.METADATA: Metadata.read, Opcode.ATTACHMENT: Attachment.read}
+
+
+@dataclass(frozen=True)
+class DamagedChunk:
+    """A chunk record that is whole but whose content is not; ``reindex`` drops it."""
+
+    number: int                  # its place among the file's chunk records, from 1
+    offset: int                  # where its record starts in the file (bytes)
+    reason: str                  # what is wrong with it, in words
+    messages: int | None         # the messages its message indexes list (None: the file has no indexes)
+
+    def describe(self) -> str:
+        """``chunk N at byte B: why``."""
+        return f'chunk {self.number} at byte {self.offset}: {self.reason}'
 
 
 @dataclass(frozen=True)
@@ -64,20 +91,32 @@ class Reindexed:
     cut: bool                    # the MCAP ended before its footer: what the recorder still held is lost
     damaged_tail_bytes: int      # bytes after the last complete record, not recoverable
     kept: tuple[Path, ...]       # the originals set aside (renamed): the damaged MCAP, an old metadata.yaml
+    chunks: int                  # chunk records in the original MCAP
+    dropped: tuple[DamagedChunk, ...]   # its damaged chunks, left out of the rebuilt one
 
     def describe(self) -> str:
         """One line for a command-line report."""
         rebuilt = 'MCAP and metadata.yaml rebuilt' if self.rewritten else 'metadata.yaml rebuilt'
         kept = f'; original kept as {", ".join(p.name for p in self.kept)}' if self.kept else ''
         return (f'{self.path}: {rebuilt}, {self.messages} messages on {len(self.counts)} topics, '
-                f'{self.damaged_tail_bytes} damaged bytes dropped{kept}')
+                f'{self.damaged_tail_bytes} damaged bytes dropped{kept}{self._dropped()}')
+
+    def _dropped(self) -> str:
+        """What the damaged chunks took with them (nothing if there were none)."""
+        if not self.dropped:
+            return ''
+        held = [d.messages for d in self.dropped]
+        lost = 'their messages (not indexed)' if None in held else f'{sum(m or 0 for m in held)} messages'
+        return (f'; {len(self.dropped)} of {self.chunks} chunks damaged and dropped with {lost}: '
+                + '; '.join(d.describe() for d in self.dropped))
 
 
 def bag_state(path: Path) -> BagState:
     """'ok': ``path`` is a bag directory with a readable metadata.yaml and complete MCAP files
     (summary and footer); 'damaged': it holds an .mcap file but metadata.yaml is missing or
     unreadable, or an MCAP lacks its summary/footer (``reindex`` applies); 'missing': no
-    .mcap file there (not a directory, or nothing to read)."""
+    .mcap file there (not a directory, or nothing to read). Nothing is decompressed: a damaged
+    chunk inside a complete MCAP is for ``damaged_chunks`` to find."""
     files = _mcap_files(Path(path))
     if not files:
         return 'missing'
@@ -92,16 +131,29 @@ def reindex(path: Path) -> Reindexed:
     ``BagRecoveryError`` if there is no bag, it is intact, split, or nothing is recoverable —
     the directory is then left untouched."""
     path = Path(path)
-    file = _damaged_mcap(path)
-    rewrite = not _has_summary(file)
-    tmp = file.with_name(file.name + '.reindexing')
-    copy, scan = _read(file, tmp if rewrite else None)
-    kept = [_set_aside(file, replacement=tmp)] if rewrite else []
+    file = _single_mcap(path)
+    copy, scan = _read(file, None)
+    rewrite = not scan.complete or bool(scan.damaged) or not _has_summary(file)
+    if not rewrite and _metadata_readable(path):
+        raise BagRecoveryError(f'{path}: already intact (metadata.yaml, a complete MCAP, every chunk readable); '
+                               'nothing to reindex')
+    kept = []
+    if rewrite:
+        tmp = file.with_name(file.name + '.reindexing')
+        copy, _ = _read(file, tmp)
+        kept.append(_set_aside(file, replacement=tmp))
     if (path / 'metadata.yaml').exists():
         kept.append(_set_aside(path / 'metadata.yaml'))
     write_metadata_yaml(path, copy.info(file.name))
     return Reindexed(path, copy.messages, copy.counts(), rewrite, not scan.complete, scan.size - scan.good_end,
-                     tuple(kept))
+                     tuple(kept), scan.chunks, scan.damaged)
+
+
+def damaged_chunks(file: Path) -> tuple[DamagedChunk, ...]:
+    """The chunks of the MCAP ``file`` that will not decompress, fail their CRC or hold a
+    malformed record, in file order, up to where the file ends or is cut
+    (``BagRecoveryError`` if it is not an MCAP file)."""
+    return _read(Path(file), None)[1].damaged
 
 
 def _mcap_files(path: Path) -> list[Path]:
@@ -110,11 +162,16 @@ def _mcap_files(path: Path) -> list[Path]:
 
 def _has_summary(file: Path) -> bool:
     """The MCAP ends with a footer that points at a readable summary."""
+    return _summary(file) is not None
+
+
+def _summary(file: Path) -> Summary | None:
+    """The summary the MCAP's footer points at (None: no footer, or unreadable)."""
     try:
         with file.open('rb') as stream:
-            return make_reader(stream).get_summary() is not None
+            return make_reader(stream).get_summary()
     except (McapError, EOFError, ValueError, OSError, struct.error):
-        return False
+        return None
 
 
 def _metadata_readable(path: Path) -> bool:
@@ -125,14 +182,11 @@ def _metadata_readable(path: Path) -> bool:
     return isinstance(info, dict) and isinstance(info.get('rosbag2_bagfile_information'), dict)
 
 
-def _damaged_mcap(path: Path) -> Path:
-    """The one MCAP file of a bag that ``reindex`` should repair."""
-    state = bag_state(path)
-    if state == 'missing':
-        raise BagRecoveryError(f'{path}: no bag to reindex (not a directory holding an .mcap file)')
-    if state == 'ok':
-        raise BagRecoveryError(f'{path}: already intact (metadata.yaml and a complete MCAP); nothing to reindex')
+def _single_mcap(path: Path) -> Path:
+    """The one MCAP file of the bag ``reindex`` is to check and repair."""
     files = _mcap_files(path)
+    if not files:
+        raise BagRecoveryError(f'{path}: no bag to reindex (not a directory holding an .mcap file)')
     if len(files) > 1:
         raise BagRecoveryError(f'{path}: {len(files)} .mcap files; only one-file bags can be reindexed')
     return files[0]
@@ -158,17 +212,30 @@ def _set_aside(file: Path, replacement: Path | None = None) -> Path:
     return kept
 
 
+class _BadChunk(Exception):
+    """A chunk whose content cannot be read; the message says why."""
+
+
 class _Scan:
     """Sequential read of an MCAP file's top-level records, as ``StreamReader`` does, but
     stopping quietly at the first incomplete or unreadable record (where a killed recorder's
-    file ends) and keeping the offset where the good data ends."""
+    file ends) and keeping the offset where the good data ends; a damaged chunk is noted and
+    passed over."""
 
     def __init__(self, stream: BinaryIO, name: str) -> None:
         self._stream = stream
         self._name = name
         self.size = os.fstat(stream.fileno()).st_size
-        self.good_end = 0        # bytes of magic and complete, readable records
+        self.good_end = 0        # bytes of magic and whole records (a damaged chunk's too)
         self.complete = False    # the footer and the closing magic were reached
+        self.chunks = 0          # chunk records met
+        self._damaged: list[tuple[int, int, str]] = []   # (chunk number, offset, reason)
+        self._indexed: dict[int, int] = {}               # damaged chunk number → messages its indexes list
+
+    @property
+    def damaged(self) -> tuple[DamagedChunk, ...]:
+        """The damaged chunks met so far."""
+        return tuple(DamagedChunk(n, offset, reason, self._indexed.get(n)) for n, offset, reason in self._damaged)
 
     def records(self) -> Iterator[McapRecord]:
         """Header, schemas, channels, messages (out of their chunks), metadata, attachments."""
@@ -176,7 +243,7 @@ class _Scan:
         while (frame := self._frame()) is not None:
             opcode, body = frame
             try:
-                records = _decode(opcode, body)
+                records = self._contents(opcode, body)
             except _DAMAGE:
                 return
             self.good_end += _PREFIX.size + len(body)
@@ -186,6 +253,20 @@ class _Scan:
                     self.complete = True
                     self.good_end += len(MCAP0_MAGIC)
                 return
+
+    def _contents(self, opcode: int, body: bytes) -> list[McapRecord]:
+        """The records one top-level record gives: none for a damaged chunk, which is noted,
+        as are the messages the indexes after it list."""
+        if opcode == Opcode.CHUNK:
+            self.chunks += 1
+            try:
+                return _chunk_records(body)
+            except _BadChunk as exc:
+                self._damaged.append((self.chunks, self.good_end, str(exc)))
+                return []
+        if opcode == Opcode.MESSAGE_INDEX and self._damaged and self._damaged[-1][0] == self.chunks:
+            self._indexed[self.chunks] = self._indexed.get(self.chunks, 0) + (len(body) - _INDEX_HEAD) // _INDEX_ENTRY
+        return _decode(opcode, body)
 
     def _magic(self) -> None:
         magic = self._stream.read(len(MCAP0_MAGIC))
@@ -213,10 +294,29 @@ def _decode(opcode: int, body: bytes) -> list[McapRecord]:
     if opcode == Opcode.MESSAGE:
         return [Message.read(stream, len(body))]
     read = _READERS.get(opcode)
-    if read is None:
-        return []
-    record = read(stream)
-    return breakup_chunk(record, validate_crc=True) if isinstance(record, Chunk) else [record]
+    return [] if read is None else [read(stream)]
+
+
+def _chunk_records(body: bytes) -> list[McapRecord]:
+    """The schemas, channels and messages of a chunk; ``_BadChunk`` if its header is malformed,
+    it will not decompress, it fails its CRC or it holds a malformed record."""
+    try:
+        chunk = Chunk.read(ReadDataStream(BytesIO(body)))
+    except _DAMAGE as exc:
+        raise _BadChunk(f'malformed chunk header ({_text(exc)})') from exc
+    try:
+        return breakup_chunk(chunk, validate_crc=True)
+    except CRCValidationError as exc:
+        raise _BadChunk(f'CRC mismatch (stored {exc.expected:#010x}, computed {exc.actual:#010x})') from exc
+    except (ZstdError, RuntimeError) as exc:
+        raise _BadChunk(f'{chunk.compression} decompression failed ({_text(exc)})') from exc
+    except _DAMAGE as exc:
+        raise _BadChunk(f'malformed record inside ({_text(exc)})') from exc
+
+
+def _text(exc: BaseException) -> str:
+    """An exception in words: its message, or its type where it has none."""
+    return str(exc) or type(exc).__name__
 
 
 @dataclass
@@ -316,6 +416,8 @@ def _read(file: Path, tmp: Path | None) -> tuple[_Copy, _Scan]:
         out = McapOutput(tmp, profile=header.profile, library=header.library) if tmp is not None else None
         copy = _Copy(out.writer if out is not None else None)
         try:
+            for record in _definitions(file):
+                copy.add(record)
             for record in records:
                 copy.add(record)
             if out is not None:
@@ -328,8 +430,19 @@ def _read(file: Path, tmp: Path | None) -> tuple[_Copy, _Scan]:
     return copy, scan
 
 
+def _definitions(file: Path) -> list[McapRecord]:
+    """The schemas and channels a complete MCAP's summary lists (none without one): known before
+    the first chunk, which holds them but may be damaged."""
+    summary = _summary(file)
+    return [] if summary is None else [*summary.schemas.values(), *summary.channels.values()]
+
+
 def _finish(out: McapOutput, copy: _Copy, scan: _Scan, name: str) -> None:
-    if not copy.messages:
+    if copy.messages:
+        out.finish(copy.info(name))
+    elif scan.chunks and len(scan.damaged) == scan.chunks:
+        raise BagRecoveryError(f'{name}: no intact chunk, {scan.chunks} damaged (the first: '
+                               f'{scan.damaged[0].describe()}); nothing to recover')
+    else:
         raise BagRecoveryError(f'{name}: no complete chunk before the damage at byte {scan.good_end} '
                                '(the recorder died before its first chunk); nothing to recover')
-    out.finish(copy.info(name))
