@@ -3,14 +3,17 @@ with rosbags only — no ROS needed, and any ROS 2 system's bag with the contrac
 works. Topics that are absent leave their series None; the analysis skips what needs them.
 
 A bag whose end is missing (a recorder killed before it finalised: no summary, no end magic)
-is read sequentially up to the last complete record, with a warning; a file that is not a
-bag at all, or unreadable from the start, raises ``BagReadError``.
+is read sequentially up to the last complete record, with a warning; a bag with a damaged chunk
+(it will not decompress, fails its CRC, holds a malformed record) is read up to that chunk, with
+a warning that names it (``auv_bag.recover.reindex`` recovers the chunks after it). A file that
+is not a bag at all, or unreadable from the start, raises ``BagReadError``.
 """
 
 from __future__ import annotations
 
 import json
 import struct
+import sys
 from collections.abc import Callable, Collection, Iterator
 from dataclasses import dataclass
 from functools import partial
@@ -26,8 +29,10 @@ from rosbags.highlevel import AnyReader, AnyReaderError
 from rosbags.rosbag2 import ReaderError
 from rosbags.serde import SerdeError
 from rosbags.typesys import Stores, TypesysError, get_typestore
+from zstandard import ZstdError
 
 from auv_bag.errors import BagReadError
+from auv_bag.recover import damaged_chunks
 from auv_bag.series import RecordSeries, Series
 from auv_msgs_py import cdr, frames
 from auv_msgs_py import parse as mp
@@ -35,6 +40,11 @@ from auv_msgs_py import topics as tp
 from auv_msgs_py.joints import FIELDS, Quantity
 from auv_msgs_py.records import codec
 from auv_msgs_py.types import AdaptiveState, GuidanceOutput, SlidingState
+
+if sys.version_info >= (3, 14):
+    from compression.zstd import ZstdError as RosbagsZstdError
+else:   # what rosbags decompresses with
+    from backports.zstd import ZstdError as RosbagsZstdError
 
 TYPESTORE = get_typestore(Stores.ROS2_JAZZY)
 #: the topics the analysis decodes; everything else is only counted
@@ -48,6 +58,12 @@ _DECODE_ERRORS = (SerdeError, TypesysError, AttributeError, IndexError, KeyError
 #: what rosbags raises for a path it cannot read as a whole (then the MCAP stream is read to the damage)
 _BAG_ERRORS = (AnyReaderError, ReaderError, SerdeError, TypesysError, McapError, OSError, EOFError, KeyError,
                ValueError, struct.error)
+#: what reading an opened bag's chunk can raise besides: it will not decompress (rosbags' zstd;
+#: lz4 raises RuntimeError); a CRC mismatch or a malformed record is a ReaderError
+_CHUNK_ERRORS = (*_BAG_ERRORS, RosbagsZstdError, RuntimeError)
+#: what the sequential read of a bag without its summary can raise: mcap's errors, and a chunk that
+#: fails its CRC (a ValueError) or will not decompress (zstandard; lz4: RuntimeError)
+_STREAM_ERRORS = (McapError, EOFError, ValueError, OSError, struct.error, ZstdError, RuntimeError)
 #: the diagnostics a controller plane's /control/<plane>/state may carry
 DIAGNOSTICS = (SlidingState, AdaptiveState)
 
@@ -105,21 +121,51 @@ def _raw_messages(path: Path, wanted: set[str], counts: dict[str, int],
                   warnings: list[str]) -> Iterator[tuple[str, str, bytes]]:
     """(topic, msgtype, raw CDR) of the ``wanted`` topics' messages, in log-time order where
     the bag is intact; ``counts`` gets every topic's message count."""
+    try:
+        reader = AnyReader([path], default_typestore=TYPESTORE)
+        reader.open()
+    except _BAG_ERRORS as exc:
+        yield from _unindexed_messages(path, wanted, counts, warnings, exc)
+        return
+    try:
+        yield from _indexed_messages(reader, path, wanted, counts, warnings)
+    finally:
+        reader.close()
+
+
+def _indexed_messages(reader: AnyReader, path: Path, wanted: set[str], counts: dict[str, int],
+                      warnings: list[str]) -> Iterator[tuple[str, str, bytes]]:
+    """The ``wanted`` messages of a bag rosbags opened, up to a damaged chunk (then a warning)."""
+    for conn in reader.connections:
+        counts[conn.topic] = counts.get(conn.topic, 0) + conn.msgcount
+    connections = [c for c in reader.connections if c.topic in wanted]
     yielded = 0
     try:
-        with AnyReader([path], default_typestore=TYPESTORE) as reader:
-            for conn in reader.connections:
-                counts[conn.topic] = counts.get(conn.topic, 0) + conn.msgcount
-            for conn, _, raw in reader.messages(connections=[c for c in reader.connections if c.topic in wanted]):
-                yielded += 1
-                yield conn.topic, conn.msgtype, raw
-        return
-    except _BAG_ERRORS as exc:
-        if yielded:
-            warnings.append(f'reading stopped after {yielded} decoded messages: {exc}')
-            return
-        first_error = exc
-    files = sorted(path.glob('*.mcap')) if path.is_dir() else [path]
+        for conn, _, raw in reader.messages(connections=connections):
+            yielded += 1
+            yield conn.topic, conn.msgtype, raw
+    except _CHUNK_ERRORS as exc:
+        warnings.append(_damage_warning(path, yielded, exc))
+
+
+def _damage_warning(path: Path, read: int, exc: Exception) -> str:
+    """One line: the first damaged chunk (or, if none is found, what rosbags said) and what was read."""
+    files = [f for f in _files(path) if f.suffix == '.mcap']   # not a rosbag1 or sqlite3 file
+    found = next(((f, chunk) for f in files for chunk in damaged_chunks(f)), None)
+    where = f'{found[0].name} {found[1].describe()}' if found is not None else f'{path.name}: {exc}'
+    return (f'damaged bag ({where}): analysed the {read} messages before the damage; '
+            '`auv-sim bag reindex` recovers the intact chunks after it')
+
+
+def _files(path: Path) -> list[Path]:
+    """The MCAP files of a bag directory, or the one file given."""
+    return sorted(path.glob('*.mcap')) if path.is_dir() else [path]
+
+
+def _unindexed_messages(path: Path, wanted: set[str], counts: dict[str, int], warnings: list[str],
+                        first_error: Exception) -> Iterator[tuple[str, str, bytes]]:
+    """The ``wanted`` messages of a bag rosbags cannot open (no summary), read in file order."""
+    files = _files(path)
     if not files or not files[0].is_file():
         raise BagReadError(f'{path}: not a rosbag2 directory or .mcap file ({first_error})')
     counts.clear()
@@ -138,7 +184,7 @@ def _stream_messages(files: list[Path], path: Path, first_error: Exception,
         channels: dict[int, tuple[str, str]] = {}
         with file.open('rb') as stream:
             try:
-                for record in StreamReader(stream, skip_magic=False).records:
+                for record in StreamReader(stream, skip_magic=False, validate_crcs=True).records:
                     if isinstance(record, Schema):
                         schemas[record.id] = record.name
                     elif isinstance(record, Channel):
@@ -147,7 +193,7 @@ def _stream_messages(files: list[Path], path: Path, first_error: Exception,
                         topic, msgtype = channels[record.channel_id]
                         count += 1
                         yield topic, msgtype, record.data
-            except (McapError, EOFError, ValueError, OSError, struct.error) as exc:
+            except _STREAM_ERRORS as exc:
                 if count == 0:
                     raise BagReadError(f'{path}: unreadable bag ({first_error}; {exc})') from exc
                 warnings.append(f'{file.name} is cut short ({first_error}): analysed the {count} messages '

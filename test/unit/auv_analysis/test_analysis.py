@@ -12,6 +12,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from mcap.reader import make_reader
+from mcap.records import Chunk, ChunkIndex, Message
+from mcap.stream_reader import StreamReader, breakup_chunk
 from rclpy.serialization import serialize_message
 
 from auv_analysis.analysis import analyze, profile_from_reference
@@ -118,6 +121,58 @@ def test_a_cut_short_bag_is_analysed_up_to_the_damage_with_a_warning(tmp_path: P
     record = read_bag(cut)
     assert any('cut short' in w for w in record.warnings)
     assert 0 < record.counts[tp.TRUTH_ODOM.name] < 2000
+
+
+def _damage_a_chunk(bag: Path, k: int) -> tuple[ChunkIndex, int]:
+    """Flip the zstd frame magic of chunk ``k`` (it will not decompress, whatever the payload);
+    the chunk and how many /truth/odom messages come before its first stamp (mcap's reader)."""
+    mcap = next(bag.glob('*.mcap'))
+    with mcap.open('rb') as stream:
+        summary = make_reader(stream).get_summary()
+    chunks = sorted(summary.chunk_indexes, key=lambda c: c.chunk_start_offset)
+    bad = chunks[k]
+    truth = next(c.id for c in summary.channels.values() if c.topic == tp.TRUTH_ODOM.name)
+    with mcap.open('rb') as stream:
+        records = [r for r in StreamReader(stream, emit_chunks=True).records if isinstance(r, Chunk)]
+    before = sum(1 for r in records[:k] for m in breakup_chunk(r)
+                 if isinstance(m, Message) and m.channel_id == truth and m.log_time < bad.message_start_time)
+    data = bytearray(mcap.read_bytes())
+    magic = bad.chunk_start_offset + bad.chunk_length - bad.compressed_size
+    data[magic:magic + 4] = bytes(b ^ 0xFF for b in data[magic:magic + 4])
+    mcap.write_bytes(bytes(data))
+    return bad, before
+
+
+DAMAGE_NOTE = ('damaged bag (b_0.mcap chunk 3 at byte {offset}: zstd decompression failed (error determining '
+               'content size from frame header)): analysed the {read} messages before the damage; '
+               '`auv-sim bag reindex` recovers the intact chunks after it')
+
+
+def test_a_bag_with_a_damaged_chunk_is_analysed_up_to_it_with_a_note(tmp_path: Path) -> None:
+    bag = _write_run(tmp_path / 'b')
+    bad, before = _damage_a_chunk(bag, 2)
+    an = analyze(read_bag(bag))
+    # per stamp: truth, nav, guidance, actuators; /mission/path first
+    assert an.notes[0] == DAMAGE_NOTE.format(offset=bad.chunk_start_offset, read=1 + 4 * before)
+    assert len(an.trace.t) == before and an.trace.t[-1] < bad.message_start_time / 1e9
+    (leg,) = an.run.route.legs
+    assert leg.rms == pytest.approx(2.0, abs=1e-9) and leg.samples == before - 800
+    assert an.metrics['navigation']['horizontal_error_max_m'] == 0.0
+
+
+@pytest.mark.slow
+def test_cli_analyze_of_a_damaged_bag_prints_the_damage_as_a_note(tmp_path: Path) -> None:
+    bag = _write_run(tmp_path / 'b')
+    bad, before = _damage_a_chunk(bag, 2)
+    out = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'analyze', str(bag)], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert out.returncode == 0, out.stderr
+    assert 'Traceback' not in out.stderr
+    lines = out.stdout.splitlines()
+    assert lines[0] == 'note: ' + DAMAGE_NOTE.format(offset=bad.chunk_start_offset, read=1 + 4 * before)
+    assert lines[-1].startswith(f'analysis    : {bag / "analysis" / "report.md"} (')
+    assert json.loads((bag / 'analysis' / 'metrics.json').read_text())['route']['legs'][0]['cte_rms_m'] == \
+        pytest.approx(2.0)
 
 
 @pytest.mark.slow

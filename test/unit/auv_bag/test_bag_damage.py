@@ -1,7 +1,8 @@
 """A bag with a damaged chunk — bytes flipped inside its compressed data, a CRC that no longer
 matches, a malformed record inside — is reindexed with every intact chunk before and after the
 damage, exactly (counted here chunk by chunk with mcap's own stream reader); the damaged file is
-kept and the report says what was dropped and why."""
+kept and the report says what was dropped and why. Read as it is, such a bag gives what comes
+before the damage, with one warning naming it."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import re
 import struct
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from mcap.reader import make_reader
@@ -19,8 +21,10 @@ from rosbags.highlevel import AnyReader
 from test_bag_recovery import CUSTOM, STORE, TOPICS, messages
 
 from auv_bag.errors import BagRecoveryError
+from auv_bag.reader import DECODED, read_bag
 from auv_bag.recover import DamagedChunk, bag_state, damaged_chunks, reindex
 from auv_bag.writer import BagWriter
+from auv_msgs_py import topics as tp
 
 Row = tuple[str, int, bytes]   # topic, log time, CDR
 #: a chunk record's header before its compressed records: opcode, length, start and end times,
@@ -211,3 +215,39 @@ def test_a_bag_whose_every_chunk_is_damaged_has_nothing_to_recover(tmp_path: Pat
         f'bag_0.mcap: no intact chunk, 1 damaged (the first: chunk 1 at byte {chunk.chunk_start_offset}: '
         f'CRC mismatch (stored {crc ^ 0xFFFFFFFF:#010x}, computed {crc:#010x})); nothing to recover')
     assert {p.name: p.read_bytes() for p in path.iterdir()} == before
+
+
+def _warning(chunk: ChunkIndex, number: int, reason: str, read: int) -> str:
+    return (f'damaged bag (bag_0.mcap chunk {number} at byte {chunk.chunk_start_offset}: {reason}): analysed the '
+            f'{read} messages before the damage; `auv-sim bag reindex` recovers the intact chunks after it')
+
+
+def test_a_bag_read_as_it_is_gives_what_comes_before_a_damaged_chunk_and_one_warning(tmp_path: Path) -> None:
+    path = tmp_path / 'bag'
+    file = _bag(path)
+    chunks, per_chunk = _chunks(file), _chunk_messages(file)
+    _flip(file, chunks[5].chunk_start_offset + ZSTD_RECORDS_AT + 12)
+
+    record = read_bag(path)
+
+    before = _except(per_chunk[:5])      # one message a stamp: no chunk shares one with the next
+    decoded = {t.name for t in DECODED}
+    reason = 'zstd decompression failed (decompression error: Data corruption detected)'
+    assert record.warnings == (_warning(chunks[5], 6, reason, sum(1 for r in before if r[0] in decoded)),)
+    assert record.truth is not None
+    np.testing.assert_array_equal(record.truth.t, [t / 1e9 for topic, t, _ in before if topic == tp.TRUTH_ODOM.name])
+    assert record.counts == _topic_counts(_except(per_chunk))      # what the bag's summary says it holds
+
+
+def test_a_damaged_first_chunk_leaves_nothing_read_and_says_so(tmp_path: Path) -> None:
+    """rosbags finds the CRC mismatch itself (a ReaderError); the warning names it as the scan does."""
+    path = tmp_path / 'bag'
+    file = _bag(path)
+    first = _chunks(file)[0]
+    _flip(file, first.chunk_start_offset + first.chunk_length // 2)
+    (damage,) = damaged_chunks(file)
+
+    record = read_bag(path)
+
+    assert record.warnings == (_warning(first, 1, damage.reason, 0),)
+    assert record.truth is None and record.actuators is None and record.status == {}
