@@ -5,8 +5,9 @@ works. Topics that are absent leave their series None; the analysis skips what n
 A bag whose end is missing (a recorder killed before it finalised: no summary, no end magic)
 is read sequentially up to the last complete record, with a warning; a bag with a damaged chunk
 (it will not decompress, fails its CRC, holds a malformed record) is read up to that chunk, with
-a warning that names it (``auv_bag.recover.reindex`` recovers the chunks after it). A file that
-is not a bag at all, or unreadable from the start, raises ``BagReadError``.
+a warning that names it (``auv_bag.recover.reindex`` recovers the chunks after it); a bag with
+none of the contract's topics is not read at all, with a warning. A file that is not a bag at
+all, or unreadable from the start, raises ``BagReadError``.
 """
 
 from __future__ import annotations
@@ -64,6 +65,8 @@ _CHUNK_ERRORS = (*_BAG_ERRORS, RosbagsZstdError, RuntimeError)
 #: what the sequential read of a bag without its summary can raise: mcap's errors, and a chunk that
 #: fails its CRC (a ValueError) or will not decompress (zstandard; lz4: RuntimeError)
 _STREAM_ERRORS = (McapError, EOFError, ValueError, OSError, struct.error, ZstdError, RuntimeError)
+#: the topics that make a bag one of this system's
+CONTRACT_NAMES = frozenset(t.name for t in tp.CONTRACT)
 #: the diagnostics a controller plane's /control/<plane>/state may carry
 DIAGNOSTICS = (SlidingState, AdaptiveState)
 
@@ -139,6 +142,8 @@ def _indexed_messages(reader: AnyReader, path: Path, wanted: set[str], counts: d
     for conn in reader.connections:
         counts[conn.topic] = counts.get(conn.topic, 0) + conn.msgcount
     connections = [c for c in reader.connections if c.topic in wanted]
+    if not connections:   # rosbags reads every connection when given none
+        return
     yielded = 0
     try:
         for conn, _, raw in reader.messages(connections=connections):
@@ -199,6 +204,14 @@ def _stream_messages(files: list[Path], path: Path, first_error: Exception,
                 warnings.append(f'{file.name} is cut short ({first_error}): analysed the {count} messages '
                                 'before the damage')
                 return
+
+
+def _foreign(topics: list[str]) -> str:
+    """The warning for a bag without any of the contract's topics, naming a few it has."""
+    if not topics:
+        return 'the bag holds no topics: nothing to analyse'
+    named = ', '.join(topics[:3]) + (f' and {len(topics) - 3} more' if len(topics) > 3 else '')
+    return f"the bag holds none of the contract's topics (auv_msgs_py.topics), only {named}: nothing to analyse"
 
 
 def _metadata(path: Path) -> dict[str, str]:
@@ -379,6 +392,8 @@ def read_bag(path: Path, topics: Collection[tp.Topic] = DECODED) -> BagRecord:
             rejected += 1
     if rejected:
         warnings.append(f'{rejected} messages could not be decoded and were skipped')
+    if not CONTRACT_NAMES & counts.keys():
+        warnings.append(_foreign(sorted(counts)))
     metadata = _metadata(path)
     records = {topic: series.sorted() for topic, series in decoded.records.items()}
     return BagRecord(

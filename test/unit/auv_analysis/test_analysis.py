@@ -16,6 +16,7 @@ from mcap.reader import make_reader
 from mcap.records import Chunk, ChunkIndex, Message
 from mcap.stream_reader import StreamReader, breakup_chunk
 from rclpy.serialization import serialize_message
+from rosbags.highlevel import AnyReader
 
 from auv_analysis.analysis import analyze, profile_from_reference
 from auv_analysis.report import analyze_bag, compare_bags
@@ -244,6 +245,37 @@ def test_a_bag_without_the_vertical_guidance_keys_still_gets_its_route_metrics(t
     an = analyze(read_bag(_write_run(tmp_path / 'b', vertical=False)))
     assert an.run.route.legs[0].rms == pytest.approx(2.0) and an.run.depth is None
     assert 'depth' not in an.metrics and any('no depth metrics' in n for n in an.notes)
+
+
+def _bag_of(path: Path, topics: tuple[tp.Topic, ...], n: int = 5) -> Path:
+    """``n`` messages a topic whose bytes decode as nothing: reading one would show."""
+    bag = BagWriter(path, topics)
+    for k in range(n):
+        for topic in topics:
+            bag.write(topic.name, k * DT_NS, b'not CDR')
+    bag.close()
+    return path
+
+
+def test_a_bag_without_the_contract_s_topics_is_not_read_and_says_so(tmp_path: Path,
+                                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    """Another system's bag: counted from its index, no message read (rosbags would read every
+    connection when given none), nothing called undecodable that the analysis never wanted."""
+    monkeypatch.setattr(AnyReader, 'messages', lambda *_, **__: pytest.fail('a message was read'))
+    foreign = (tp.Topic('/scan', 'sensor_msgs/msg/LaserScan'), tp.Topic('/cmd_vel', 'geometry_msgs/msg/Twist'),
+               tp.Topic('/odom', 'nav_msgs/msg/Odometry'), tp.Topic('/camera/image', 'sensor_msgs/msg/Image'))
+    record = read_bag(_bag_of(tmp_path / 'foreign', foreign))
+    note = ("the bag holds none of the contract's topics (auv_msgs_py.topics), only /camera/image, /cmd_vel, "
+            '/odom and 1 more: nothing to analyse')
+    assert record.warnings == (note,)
+    assert record.counts == {'/scan': 5, '/cmd_vel': 5, '/odom': 5, '/camera/image': 5}
+    assert (record.truth, record.nav, record.guidance, record.route, record.actuators) == (None,) * 5
+    an = analyze(record)
+    assert an.notes[0] == note and not any('could not be decoded' in n for n in an.notes)
+    assert an.metrics['bag']['messages'] == 20
+    assert read_bag(_bag_of(tmp_path / 'empty', ())).warnings == ('the bag holds no topics: nothing to analyse',)
+    clock = read_bag(_bag_of(tmp_path / 'clock', (tp.CLOCK,)))     # a contract topic, none the analysis decodes
+    assert clock.warnings == () and clock.counts == {tp.CLOCK.name: 5}
 
 
 def test_joint_quantities_come_from_the_recorder_metadata_or_the_field_that_carries_them(tmp_path: Path) -> None:
