@@ -150,7 +150,8 @@ def analyze(record: BagRecord) -> Analysis:
     if trace is None or len(trace.t) < 2:
         out.notes.append('no closed-loop metrics: needs /truth/odom, /nav/odom and /guidance/state')
     elif record.route is None or len(record.route) < 2:
-        out.notes.append('no route metrics: /mission/path is missing')
+        out.trace = trace    # for the figures that need no route
+        out.notes.append(_route_gap(record.route))
     else:
         out.trace, out.route = trace, Route.from_points(record.route)
         out.profile = _profile(record, trace)
@@ -186,6 +187,15 @@ def analyze(record: BagRecord) -> Analysis:
                                         heading_modes(record))
         m['tracking'] = dataclasses.asdict(out.tracking)
     return out
+
+
+def _route_gap(route: tuple[tuple[float, float], ...] | None) -> str:
+    """Why /mission/path gives no route to measure against: it is missing, empty or one waypoint."""
+    if route is None:
+        return 'no route metrics: /mission/path is missing'
+    if not route:
+        return 'the mission path is empty: no route metrics, no route in the trajectory figure'
+    return 'no route metrics: /mission/path has a single waypoint'
 
 
 def _metadata_json(record: BagRecord, key: str, notes: list[str]) -> dict[str, Any]:

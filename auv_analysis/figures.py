@@ -30,7 +30,7 @@ def _trajectory(fig: Figure, runs: Sequence[Run]) -> str | None:
     ax = fig.subplots()
     drawn = False
     for i, (label, rec, an) in enumerate(runs):
-        if rec.route is not None and i == 0:
+        if rec.route and i == 0:   # an empty /mission/path has no route to draw
             n, e = np.array(rec.route).T
             ax.plot(e, n, 'k--', lw=1.0, label='route')
             ax.plot(e, n, 'ko', ms=4)

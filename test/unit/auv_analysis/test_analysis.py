@@ -33,8 +33,10 @@ TOPICS = (tp.TRUTH_ODOM, tp.NAV_ODOM, tp.GUIDANCE_STATE, tp.MISSION_PATH, tp.MIS
 
 
 def _write_run(path: Path, east: float = 2.0, depth_at=lambda t: 10.0, reference_at=lambda s: 10.0,
-               topics: tuple[tp.Topic, ...] = TOPICS, steps: int = 2000, vertical: bool = True) -> Path:
-    """A northbound straight run at 1 m/s on the route (0,0)→(100,0), ``east`` m to starboard."""
+               topics: tuple[tp.Topic, ...] = TOPICS, steps: int = 2000, vertical: bool = True,
+               route: tuple[tuple[float, float], ...] = ((0.0, 0.0), (100.0, 0.0))) -> Path:
+    """A northbound straight run at 1 m/s, ``east`` m to starboard of the route (0,0)→(100,0)
+    (what /mission/path says: ``route``)."""
     bag = BagWriter(path, topics)
     names = set(t.name for t in topics)
 
@@ -42,7 +44,7 @@ def _write_run(path: Path, east: float = 2.0, depth_at=lambda t: 10.0, reference
         if topic.name in names:
             bag.write(topic.name, t_ns, serialize_message(msg))
 
-    put(tp.MISSION_PATH, 0, mm.path(0, [(0.0, 0.0), (100.0, 0.0)], 10.0))
+    put(tp.MISSION_PATH, 0, mm.path(0, route, 10.0))
     for k in range(steps):
         t_ns, t = k * DT_NS, k * 0.05
         north = t * 1.0
@@ -122,6 +124,19 @@ def test_a_cut_short_bag_is_analysed_up_to_the_damage_with_a_warning(tmp_path: P
     record = read_bag(cut)
     assert any('cut short' in w for w in record.warnings)
     assert 0 < record.counts[tp.TRUTH_ODOM.name] < 2000
+
+
+def test_an_empty_mission_path_gives_a_note_and_the_rest_of_the_analysis(tmp_path: Path) -> None:
+    report = analyze_bag(_write_run(tmp_path / 'b', route=(), steps=400), tmp_path / 'out')
+    an = report.analysis
+    assert an.notes == ['no lockstep counts: /sim/plant_status is missing',
+                        'the mission path is empty: no route metrics, no route in the trajectory figure',
+                        'no saturation fractions: /control/limiter_status is missing']
+    assert an.run is None and 'route' not in an.metrics and an.metrics['mission']['state'] == tp.COMPLETE
+    assert an.metrics['navigation']['horizontal_error_max_m'] == 0.0
+    assert an.metrics['heading_error_rms_deg'] == 0.0
+    assert set(report.figures) == {'trajectory', 'depth', 'heading', 'navigation_error'}
+    assert report.skipped['cross_track_error'] == 'needs /truth/odom, /nav/odom, /guidance/state and /mission/path'
 
 
 def _damage_a_chunk(bag: Path, k: int) -> tuple[ChunkIndex, int]:
