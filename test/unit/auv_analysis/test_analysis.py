@@ -12,7 +12,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from mcap.reader import make_reader
+from mcap.records import Chunk, ChunkIndex, Message
+from mcap.stream_reader import StreamReader, breakup_chunk
 from rclpy.serialization import serialize_message
+from rosbags.highlevel import AnyReader
 
 from auv_analysis.analysis import analyze, profile_from_reference
 from auv_analysis.report import analyze_bag, compare_bags
@@ -29,8 +33,10 @@ TOPICS = (tp.TRUTH_ODOM, tp.NAV_ODOM, tp.GUIDANCE_STATE, tp.MISSION_PATH, tp.MIS
 
 
 def _write_run(path: Path, east: float = 2.0, depth_at=lambda t: 10.0, reference_at=lambda s: 10.0,
-               topics: tuple[tp.Topic, ...] = TOPICS, steps: int = 2000, vertical: bool = True) -> Path:
-    """A northbound straight run at 1 m/s on the route (0,0)→(100,0), ``east`` m to starboard."""
+               topics: tuple[tp.Topic, ...] = TOPICS, steps: int = 2000, vertical: bool = True,
+               route: tuple[tuple[float, float], ...] = ((0.0, 0.0), (100.0, 0.0))) -> Path:
+    """A northbound straight run at 1 m/s, ``east`` m to starboard of the route (0,0)→(100,0)
+    (what /mission/path says: ``route``)."""
     bag = BagWriter(path, topics)
     names = set(t.name for t in topics)
 
@@ -38,7 +44,7 @@ def _write_run(path: Path, east: float = 2.0, depth_at=lambda t: 10.0, reference
         if topic.name in names:
             bag.write(topic.name, t_ns, serialize_message(msg))
 
-    put(tp.MISSION_PATH, 0, mm.path(0, [(0.0, 0.0), (100.0, 0.0)], 10.0))
+    put(tp.MISSION_PATH, 0, mm.path(0, route, 10.0))
     for k in range(steps):
         t_ns, t = k * DT_NS, k * 0.05
         north = t * 1.0
@@ -120,6 +126,71 @@ def test_a_cut_short_bag_is_analysed_up_to_the_damage_with_a_warning(tmp_path: P
     assert 0 < record.counts[tp.TRUTH_ODOM.name] < 2000
 
 
+def test_an_empty_mission_path_gives_a_note_and_the_rest_of_the_analysis(tmp_path: Path) -> None:
+    report = analyze_bag(_write_run(tmp_path / 'b', route=(), steps=400), tmp_path / 'out')
+    an = report.analysis
+    assert an.notes == ['no lockstep counts: /sim/plant_status is missing',
+                        'the mission path is empty: no route metrics, no route in the trajectory figure',
+                        'no saturation fractions: /control/limiter_status is missing']
+    assert an.run is None and 'route' not in an.metrics and an.metrics['mission']['state'] == tp.COMPLETE
+    assert an.metrics['navigation']['horizontal_error_max_m'] == 0.0
+    assert an.metrics['heading_error_rms_deg'] == 0.0
+    assert set(report.figures) == {'trajectory', 'depth', 'heading', 'navigation_error'}
+    assert report.skipped['cross_track_error'] == 'needs /truth/odom, /nav/odom, /guidance/state and /mission/path'
+
+
+def _damage_a_chunk(bag: Path, k: int) -> tuple[ChunkIndex, int]:
+    """Flip the zstd frame magic of chunk ``k`` (it will not decompress, whatever the payload);
+    the chunk and how many /truth/odom messages come before its first stamp (mcap's reader)."""
+    mcap = next(bag.glob('*.mcap'))
+    with mcap.open('rb') as stream:
+        summary = make_reader(stream).get_summary()
+    chunks = sorted(summary.chunk_indexes, key=lambda c: c.chunk_start_offset)
+    bad = chunks[k]
+    truth = next(c.id for c in summary.channels.values() if c.topic == tp.TRUTH_ODOM.name)
+    with mcap.open('rb') as stream:
+        records = [r for r in StreamReader(stream, emit_chunks=True).records if isinstance(r, Chunk)]
+    before = sum(1 for r in records[:k] for m in breakup_chunk(r)
+                 if isinstance(m, Message) and m.channel_id == truth and m.log_time < bad.message_start_time)
+    data = bytearray(mcap.read_bytes())
+    magic = bad.chunk_start_offset + bad.chunk_length - bad.compressed_size
+    data[magic:magic + 4] = bytes(b ^ 0xFF for b in data[magic:magic + 4])
+    mcap.write_bytes(bytes(data))
+    return bad, before
+
+
+DAMAGE_NOTE = ('damaged bag (b_0.mcap chunk 3 at byte {offset}: zstd decompression failed (error determining '
+               'content size from frame header)): analysed the {read} messages before the damage; '
+               '`auv-sim bag reindex` recovers the intact chunks after it')
+
+
+def test_a_bag_with_a_damaged_chunk_is_analysed_up_to_it_with_a_note(tmp_path: Path) -> None:
+    bag = _write_run(tmp_path / 'b')
+    bad, before = _damage_a_chunk(bag, 2)
+    an = analyze(read_bag(bag))
+    # per stamp: truth, nav, guidance, actuators; /mission/path first
+    assert an.notes[0] == DAMAGE_NOTE.format(offset=bad.chunk_start_offset, read=1 + 4 * before)
+    assert len(an.trace.t) == before and an.trace.t[-1] < bad.message_start_time / 1e9
+    (leg,) = an.run.route.legs
+    assert leg.rms == pytest.approx(2.0, abs=1e-9) and leg.samples == before - 800
+    assert an.metrics['navigation']['horizontal_error_max_m'] == 0.0
+
+
+@pytest.mark.slow
+def test_cli_analyze_of_a_damaged_bag_prints_the_damage_as_a_note(tmp_path: Path) -> None:
+    bag = _write_run(tmp_path / 'b')
+    bad, before = _damage_a_chunk(bag, 2)
+    out = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'analyze', str(bag)], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert out.returncode == 0, out.stderr
+    assert 'Traceback' not in out.stderr
+    lines = out.stdout.splitlines()
+    assert lines[0] == 'note: ' + DAMAGE_NOTE.format(offset=bad.chunk_start_offset, read=1 + 4 * before)
+    assert lines[-1].startswith(f'analysis    : {bag / "analysis" / "report.md"} (')
+    assert json.loads((bag / 'analysis' / 'metrics.json').read_text())['route']['legs'][0]['cte_rms_m'] == \
+        pytest.approx(2.0)
+
+
 @pytest.mark.slow
 def test_a_file_that_is_not_a_bag_is_one_clear_error(tmp_path: Path) -> None:
     junk = tmp_path / 'junk.mcap'
@@ -189,6 +260,37 @@ def test_a_bag_without_the_vertical_guidance_keys_still_gets_its_route_metrics(t
     an = analyze(read_bag(_write_run(tmp_path / 'b', vertical=False)))
     assert an.run.route.legs[0].rms == pytest.approx(2.0) and an.run.depth is None
     assert 'depth' not in an.metrics and any('no depth metrics' in n for n in an.notes)
+
+
+def _bag_of(path: Path, topics: tuple[tp.Topic, ...], n: int = 5) -> Path:
+    """``n`` messages a topic whose bytes decode as nothing: reading one would show."""
+    bag = BagWriter(path, topics)
+    for k in range(n):
+        for topic in topics:
+            bag.write(topic.name, k * DT_NS, b'not CDR')
+    bag.close()
+    return path
+
+
+def test_a_bag_without_the_contract_s_topics_is_not_read_and_says_so(tmp_path: Path,
+                                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    """Another system's bag: counted from its index, no message read (rosbags would read every
+    connection when given none), nothing called undecodable that the analysis never wanted."""
+    monkeypatch.setattr(AnyReader, 'messages', lambda *_, **__: pytest.fail('a message was read'))
+    foreign = (tp.Topic('/scan', 'sensor_msgs/msg/LaserScan'), tp.Topic('/cmd_vel', 'geometry_msgs/msg/Twist'),
+               tp.Topic('/odom', 'nav_msgs/msg/Odometry'), tp.Topic('/camera/image', 'sensor_msgs/msg/Image'))
+    record = read_bag(_bag_of(tmp_path / 'foreign', foreign))
+    note = ("the bag holds none of the contract's topics (auv_msgs_py.topics), only /camera/image, /cmd_vel, "
+            '/odom and 1 more: nothing to analyse')
+    assert record.warnings == (note,)
+    assert record.counts == {'/scan': 5, '/cmd_vel': 5, '/odom': 5, '/camera/image': 5}
+    assert (record.truth, record.nav, record.guidance, record.route, record.actuators) == (None,) * 5
+    an = analyze(record)
+    assert an.notes[0] == note and not any('could not be decoded' in n for n in an.notes)
+    assert an.metrics['bag']['messages'] == 20
+    assert read_bag(_bag_of(tmp_path / 'empty', ())).warnings == ('the bag holds no topics: nothing to analyse',)
+    clock = read_bag(_bag_of(tmp_path / 'clock', (tp.CLOCK,)))     # a contract topic, none the analysis decodes
+    assert clock.warnings == () and clock.counts == {tp.CLOCK.name: 5}
 
 
 def test_joint_quantities_come_from_the_recorder_metadata_or_the_field_that_carries_them(tmp_path: Path) -> None:
