@@ -62,8 +62,9 @@ def _parser() -> argparse.ArgumentParser:
     an.add_argument('--format', default='png', help='figure format: png or svg')
     bag = sub.add_parser('bag', help='bag tools')
     bag_sub = bag.add_subparsers(dest='bag_command', required=True)
-    reindex = bag_sub.add_parser('reindex', help='make a bag whose recorder was killed readable again '
-                                                 '(as ros2 bag reindex; the damaged file is kept)')
+    reindex = bag_sub.add_parser('reindex', help='make a bag whose recorder was killed, or with damaged chunks, '
+                                                 'readable again: every intact chunk kept (as ros2 bag reindex; '
+                                                 'the damaged file is kept)')
     reindex.add_argument('bag', type=Path, help='the rosbag2 directory')
     cmp = sub.add_parser('compare', help='one metrics table and overlay figures across recorded runs')
     cmp.add_argument('bags', type=Path, nargs='+', help='two or more bags')
