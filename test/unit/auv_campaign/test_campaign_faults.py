@@ -383,3 +383,32 @@ def test_campaign_report_of_crafted_files_is_one_line(tmp_path: Path, capsys: py
     assert main(['campaign-report', str(path)]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f'auv-sim: {path}') and message in err and err.count('\n') == 1, err
+
+
+def _listening_ports(pid: int) -> set[int]:
+    """The TCP ports process ``pid`` listens on (its sockets' inodes matched in /proc/net/tcp*)."""
+    inodes = set()
+    for fd in Path(f'/proc/{pid}/fd').iterdir():
+        try:
+            target = os.readlink(fd)
+        except OSError:
+            continue
+        if target.startswith('socket:['):
+            inodes.add(target[8:-1])
+    ports = set()
+    for table in ('tcp', 'tcp6'):
+        for line in Path(f'/proc/net/{table}').read_text().splitlines()[1:]:
+            fields = line.split()
+            if fields[3] == '0A' and fields[9] in inodes:       # LISTEN
+                ports.add(int(fields[1].rsplit(':', 1)[1], 16))
+    return ports
+
+
+def test_the_embedded_cluster_holds_no_fixed_port() -> None:
+    client, cluster = engine._client(None, 1)
+    try:
+        ports = _listening_ports(os.getpid())
+        assert ports and 8787 not in ports                     # the dashboard's usual port stays free
+    finally:
+        client.close()
+        cluster.close()
