@@ -156,11 +156,17 @@ def _cmdline(pid: int) -> str:
         return ''
 
 
-@pytest.fixture(scope='module')
-def scheduler() -> Iterator[str]:
+def _cluster(workers: int) -> Any:
+    """A Dask cluster of the test's own (on free ports only, as the embedded one)."""
     from distributed import LocalCluster
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster:
+    return LocalCluster(n_workers=workers, threads_per_worker=1, dashboard_address=None,
+                        scheduler_kwargs={'dashboard': False, 'dashboard_address': '127.0.0.1:0'})
+
+
+@pytest.fixture(scope='module')
+def scheduler() -> Iterator[str]:
+    with _cluster(2) as cluster:
         yield cluster.scheduler_address
 
 
@@ -204,11 +210,9 @@ def test_a_signal_stops_the_campaign_with_its_rows(tmp_path: Path, sig: int) -> 
 
 
 def test_a_cluster_without_workers_ends_the_campaign(tmp_path: Path) -> None:
-    from distributed import LocalCluster
-
     spec = load_spec(str(_spec(tmp_path, 50)))
     out = tmp_path / 'out'
-    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster:
+    with _cluster(1) as cluster:
         def retire(row: dict[str, Any]) -> None:
             cluster.scale(0)
 
