@@ -2,9 +2,11 @@
 
 ``read_yaml`` is the one door every configuration file comes through, and it refuses, with one
 line naming the file, whatever is not a sane configuration document: a file larger than
-``MAX_BYTES``, bytes that are not UTF-8 text, invalid YAML, a mapping that repeats a key (YAML
-would silently keep the last one), nesting deeper than ``MAX_DEPTH`` and documents whose aliases
-expand to more than ``MAX_NODES`` nodes (the "billion laughs"), or that refer to themselves.
+``MAX_BYTES``, bytes that are not UTF-8 text, and whatever ``parse_yaml`` refuses. That is the
+one reader of YAML text (a file's, a ``--set`` value's): it refuses invalid YAML, a mapping that
+repeats a key (YAML would silently keep the last one), nesting deeper than ``MAX_DEPTH``,
+documents whose aliases expand to more than ``MAX_NODES`` nodes (the "billion laughs") or that
+refer to themselves, and a scalar its tag cannot hold (an integer past Python's digit limit).
 """
 
 from __future__ import annotations
@@ -150,6 +152,19 @@ def _one_line(exc: yaml.YAMLError) -> str:
     return ' '.join(text.split())
 
 
+def parse_yaml(text: str, where: str) -> Any:
+    """The YAML document ``text``, read by the hardened loader; a ConfigError ``<where>: <what
+    is wrong, at which line and column>`` if it is not a sane document (module docstring)."""
+    try:
+        loader = _Loader(text)
+        try:
+            return loader.get_single_data()
+        finally:
+            loader.dispose()
+    except yaml.YAMLError as exc:
+        raise ConfigError(f'{where}: {_one_line(exc)}') from exc
+
+
 def read_yaml(path: Path, what: str) -> Any:
     """The YAML document at ``path``; ``what`` names it in errors."""
     try:
@@ -163,11 +178,4 @@ def read_yaml(path: Path, what: str) -> Any:
         text = data.decode('utf-8')
     except UnicodeDecodeError as exc:
         raise ConfigError(f'{what}: {path} is not UTF-8 text (byte {exc.start}: {data[exc.start]:#04x})') from exc
-    try:
-        loader = _Loader(text)
-        try:
-            return loader.get_single_data()
-        finally:
-            loader.dispose()
-    except yaml.YAMLError as exc:
-        raise ConfigError(f'{what}: invalid YAML in {path}: {_one_line(exc)}') from exc
+    return parse_yaml(text, f'{what}: invalid YAML in {path}')

@@ -4,9 +4,12 @@ file said it.
 KEY is a dotted path into the scenario mapping (``timing.control_period``,
 ``command_source.controllers.heading.g_u``); a path that starts with a key of the command
 source (``controllers``, ``guidance``, ``route``, …) may leave out ``command_source``. VALUE is
-read as YAML (``12``, ``true``, ``[0, 5]``, ``{type: depth_pd}``); a missing intermediate mapping
-is created. The changed mapping then goes through the same validation as the file, so a bad
-value gets the field's own error.
+read as YAML (``12``, ``true``, ``[0, 5]``, ``{type: depth_pd}``, ``1e3``) by the reader of the
+configuration files (``auv_config.files.parse_yaml``: no duplicate key, no deep nesting or alias
+bomb, no integer past Python's digit limit), at most ``MAX_VALUE_BYTES`` long, and all of a
+run's ``KEY=VALUE`` at most ``MAX_TOTAL_BYTES``; a missing intermediate mapping is created. The
+changed mapping then goes through the same validation as the file, so a bad value gets the
+field's own error.
 """
 
 from __future__ import annotations
@@ -14,15 +17,18 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-import yaml
-
 from auv_config.errors import ConfigError
 from auv_config.fields import shown
+from auv_config.files import parse_yaml
 
 #: the keys of a scenario's top level (all it may have), and of its command source, that a path may start with
 TOP_KEYS = ('name', 'description', 'vehicle', 'sea', 'seed', 'time_limit', 'timing', 'initial', 'sensors',
             'nodes', 'command_source', 'disturbance', 'obstacles', 'model_error', 'water_depth')
 SOURCE_KEYS = ('type', 'duration', 'table', 'navigation', 'route', 'guidance', 'controllers', 'fixed', 'safe')
+#: the longest VALUE of one ``--set``, UTF-8 bytes (a route of a thousand waypoints is ~20 kB)
+MAX_VALUE_BYTES = 64 * 1024
+#: the most UTF-8 bytes all of a run's ``KEY=VALUE`` may have together
+MAX_TOTAL_BYTES = 256 * 1024
 
 
 def parse_set(text: str) -> tuple[tuple[str, ...], Any]:
@@ -37,18 +43,21 @@ def parse_set(text: str) -> tuple[tuple[str, ...], Any]:
             raise ConfigError(f'--set {shown(text)}: {shown(path[0])} is not a scenario field; known: '
                               f'{", ".join(TOP_KEYS)} and, under command_source, {", ".join(SOURCE_KEYS)}')
         path = ('command_source', *path)
-    try:
-        parsed = yaml.safe_load(value)
-    except yaml.YAMLError as exc:
-        problem = getattr(exc, 'problem', None) or str(exc).splitlines()[0]
-        raise ConfigError(f'--set {shown(text)}: the value is not YAML ({problem})') from exc
-    return path, parsed
+    size = _size(value)
+    if size > MAX_VALUE_BYTES:
+        raise ConfigError(f'--set {shown(text)}: the value must be at most {MAX_VALUE_BYTES // 1024} KiB '
+                          f'({MAX_VALUE_BYTES} bytes), got {size} bytes')
+    return path, parse_yaml(value, f'--set {shown(text)}: invalid YAML value')
 
 
 def apply_sets(raw: Any, sets: Sequence[str]) -> Any:
     """``raw`` (the scenario file's mapping) with every ``KEY=VALUE`` of ``sets`` applied, in order."""
     if not sets:
         return raw
+    total = sum(_size(text) for text in sets)
+    if total > MAX_TOTAL_BYTES:
+        raise ConfigError(f'--set: the {len(sets)} KEY=VALUE together must be at most {MAX_TOTAL_BYTES // 1024} '
+                          f'KiB ({MAX_TOTAL_BYTES} bytes), got {total} bytes')
     if not isinstance(raw, Mapping):
         return raw                                   # the scenario's own validation says what is wrong
     out: dict[str, Any] = _copy(raw)
@@ -71,3 +80,9 @@ def apply_sets(raw: Any, sets: Sequence[str]) -> Any:
 
 def _copy(mapping: Mapping[str, Any]) -> dict[str, Any]:
     return dict(mapping.items())
+
+
+def _size(text: str) -> int:
+    """UTF-8 bytes of ``text`` (a command line's undecodable bytes, surrogates here, count 3)."""
+    return len(text.encode('utf-8', 'surrogatepass'))
+

@@ -88,7 +88,8 @@ def test_a_diverging_plant_is_one_line_not_a_traceback(tmp_path: Path, capsys: p
     (['g_u'], "--set 'g_u': must be KEY=VALUE with KEY a dotted path"),
     (['colour=red'], "--set 'colour=red': 'colour' is not a scenario field; known: name,"),
     (['seed.x=1'], "--set 'seed.x=1': scenario.seed is 1, not a mapping"),
-    (['controllers.heading.g_u=[1'], "--set 'controllers.heading.g_u=[1': the value is not YAML (expected ',' or ']'"),
+    (['controllers.heading.g_u=[1'], "--set 'controllers.heading.g_u=[1': invalid YAML value: line 1, column 3: "
+                                     "while parsing a flow sequence: expected ',' or ']', but got '<stream end>'"),
 ])
 def test_set_errors_are_the_fields_own(sets: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
     argv = ['check', 'guo2003_square']
@@ -110,3 +111,18 @@ def test_set_changes_the_field_it_names() -> None:
     # G_u = 120 N·m lowers the slope bound (23) to 4.3, under the design's 5.35: refused unless allowed
     assert main(['check', 'guo2003_square', '--set', 'controllers.heading.g_u=120']) == 2
     assert main(['check', 'guo2003_square', *(a for s in sets for a in ('--set', s))]) == 0
+
+
+@pytest.mark.parametrize(('sets', 'message'), [
+    (['description=' + 'x' * 70_000, 'name=' + 'y' * 70_000],
+     "--set 'description=xxxxx...xxxxxxxxxxxxxxxxxx': the value must be at most 64 KiB (65536 bytes), got 70000 bytes"),
+    (['description=' + 'x' * 60_000] * 5,
+     '--set: the 5 KEY=VALUE together must be at most 256 KiB (262144 bytes), got 300060 bytes'),
+])
+def test_oversize_sets_are_refused_before_a_run_starts(place: Path, capsys: pytest.CaptureFixture[str],
+                                                       sets: list[str], message: str) -> None:
+    before = _files(place)
+    assert main(['run', 'turning_circle', '--bag', 'new', *(a for s in sets for a in ('--set', s))]) == 2
+    out = capsys.readouterr()
+    assert out.out == '' and out.err == f'auv-sim: {message}\n'
+    assert _files(place) == before

@@ -1,0 +1,64 @@
+"""``--set KEY=VALUE``: the value read as a configuration file is (one line naming the set and
+what is allowed, never a traceback), and its size bounded."""
+
+from __future__ import annotations
+
+from itertools import pairwise
+
+import pytest
+
+from auv_config.errors import ConfigError
+from auv_config.scenario import load_scenario
+
+SCENARIO = 'guo2003_square'
+#: a mapping whose aliases expand to 10^9 nodes (each level nine of the one before)
+ALIAS_BOMB = ('{a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol], '
+              + ', '.join(f'{c}: &{c} [{", ".join([f"*{p}"] * 9)}]' for p, c in pairwise('abcdefghi')) + '}')
+
+
+def _refused(*sets: str) -> str:
+    """The one-line error of loading the scenario with ``sets``."""
+    with pytest.raises(ConfigError) as info:
+        load_scenario(SCENARIO, sets=sets)
+    message = str(info.value)
+    assert '\n' not in message
+    return message
+
+
+@pytest.mark.parametrize(('text', 'message'), [
+    ('seed=' + '9' * 5000,
+     "--set 'seed=999999999999...999999999999999999': invalid YAML value: line 1, column 1: "
+     "cannot read '99999999999999999...999999999999999999' as tag:yaml.org,2002:int"),
+    ('route.waypoints=' + '[' * 2000 + ']' * 2000,
+     "--set 'route.waypoints=[...]]]]]]]]]]]]]]]]]]': invalid YAML value: line 1, column 33: "
+     'nested too deeply (more than 32 levels)'),
+    ('controllers.heading={type: guo2003_heading, g_u: 1, g_u: 2}',
+     "--set 'controllers.headi...g, g_u: 1, g_u: 2}': invalid YAML value: line 1, column 33: "
+     "duplicate key 'g_u' (first at line 1)"),
+    ('controllers.heading=' + ALIAS_BOMB,
+     "--set 'controllers.headi..., *h, *h, *h, *h]}': invalid YAML value: line 1, column 278: "
+     'aliases expand the document to more than 1000000 nodes'),
+    ('controllers.heading.g_u=[1',
+     "--set 'controllers.heading.g_u=[1': invalid YAML value: line 1, column 3: while parsing a flow sequence: "
+     "expected ',' or ']', but got '<stream end>'"),
+    ('description=' + 'x' * (64 * 1024 + 1),
+     "--set 'description=xxxxx...xxxxxxxxxxxxxxxxxx': the value must be at most 64 KiB (65536 bytes), "
+     'got 65537 bytes'),
+    ('description=' + 'é' * (32 * 1024 + 1),     # two UTF-8 bytes a character
+     "--set 'description=ééééé...éééééééééééééééééé': the value must be at most 64 KiB (65536 bytes), "
+     'got 65538 bytes'),
+])
+def test_a_bad_value_is_refused_in_one_line(text: str, message: str) -> None:
+    assert _refused(text) == message
+
+
+def test_a_value_of_64_kib_is_read() -> None:
+    assert load_scenario(SCENARIO, sets=['description=' + 'x' * 64 * 1024]).description == 'x' * 64 * 1024
+
+
+def test_the_sets_of_a_run_are_bounded_together() -> None:
+    sets = ['description=' + 'x' * 60_000] * 5
+    assert _refused(*sets) == ('--set: the 5 KEY=VALUE together must be at most 256 KiB (262144 bytes), '
+                               'got 300060 bytes')
+    assert load_scenario(SCENARIO, sets=sets[:4]).description == 'x' * 60_000
+
