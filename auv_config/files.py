@@ -7,11 +7,13 @@ one reader of YAML text (a file's, a ``--set`` value's): it refuses invalid YAML
 repeats a key (YAML would silently keep the last one), nesting deeper than ``MAX_DEPTH``,
 documents whose aliases expand to more than ``MAX_NODES`` nodes (the "billion laughs") or that
 refer to themselves, and a scalar its tag cannot hold (an integer past Python's digit limit).
+Numbers are read as YAML 1.1 reads them and also in YAML 1.2's exponent forms (``1e300``).
 """
 
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -30,6 +32,15 @@ MAX_DEPTH = 32
 #: the most nodes a document may expand to through its aliases
 MAX_NODES = 1_000_000
 _MERGE = 'tag:yaml.org,2002:merge'
+_FLOAT = 'tag:yaml.org,2002:float'
+#: the floats of the YAML 1.2 core schema (YAML 1.2.2, 10.3.2 "Tag Resolution",
+#: https://yaml.org/spec/1.2.2/#1032-tag-resolution) but the plain integers, which the int
+#: resolver reads: a mantissa with a dot, or with an exponent whose sign may be left out; the
+#: infinities and NaN
+_FLOAT_1_2 = re.compile(r'''^(?:[-+]?(?:\.[0-9]+|[0-9]+\.[0-9]*)(?:[eE][-+]?[0-9]+)?
+                        |[-+]?[0-9]+[eE][-+]?[0-9]+
+                        |[-+]?\.(?:inf|Inf|INF)
+                        |\.(?:nan|NaN|NAN))$''', re.VERBOSE)
 
 
 def config_dir() -> Path:
@@ -57,7 +68,13 @@ def is_file(path: Path) -> bool:
 
 
 class _Loader(yaml.SafeLoader):
-    """The safe loader, refusing duplicate keys, deep nesting and alias bombs."""
+    """The safe loader, refusing duplicate keys, deep nesting and alias bombs, and reading the
+    floats of YAML 1.2 besides those of YAML 1.1.
+
+    PyYAML resolves plain scalars by YAML 1.1, whose floats need a dot and a signed exponent:
+    ``1e300``, ``1E-3`` and ``1.0e300`` would be strings. ``_FLOAT_1_2`` (the YAML 1.2 core
+    schema's floats) is tried after YAML 1.1's resolvers, so whatever those read (``12`` an int,
+    ``1_000.5`` a float) reads as before."""
 
     def __init__(self, stream: str) -> None:
         super().__init__(stream)
@@ -115,6 +132,9 @@ class _Loader(yaml.SafeLoader):
         except (ValueError, TypeError, KeyError, AttributeError, OverflowError) as exc:
             value = shown(node.value) if isinstance(node, ScalarNode) else 'this node'
             raise ConstructorError(None, None, f'cannot read {value} as {node.tag}', node.start_mark) from exc
+
+
+_Loader.add_implicit_resolver(_FLOAT, _FLOAT_1_2, list('-+.0123456789'))
 
 
 def _expanded(node: Node, depth: int, sizes: dict[Node, tuple[int, int]]) -> tuple[int, int]:

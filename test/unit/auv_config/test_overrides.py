@@ -1,13 +1,15 @@
 """``--set KEY=VALUE``: the value read as a configuration file is (one line naming the set and
-what is allowed, never a traceback), and its size bounded."""
+what is allowed, never a traceback), its size bounded, and YAML 1.2's floats read as floats."""
 
 from __future__ import annotations
 
+import math
 from itertools import pairwise
 
 import pytest
 
 from auv_config.errors import ConfigError
+from auv_config.overrides import parse_set
 from auv_config.scenario import load_scenario
 
 SCENARIO = 'guo2003_square'
@@ -47,6 +49,9 @@ def _refused(*sets: str) -> str:
     ('description=' + 'é' * (32 * 1024 + 1),     # two UTF-8 bytes a character
      "--set 'description=ééééé...éééééééééééééééééé': the value must be at most 64 KiB (65536 bytes), "
      'got 65538 bytes'),
+    ('duration=1e300', 'scenario.command_source.duration: must be <= time_limit (1000 s), got 1e+300'),
+    ('duration=-1E-3', 'scenario.command_source.duration: must be a finite number > 0, got -0.001'),
+    ('duration=.inf', 'scenario.command_source.duration: must be a finite number > 0, got inf'),
 ])
 def test_a_bad_value_is_refused_in_one_line(text: str, message: str) -> None:
     assert _refused(text) == message
@@ -61,4 +66,32 @@ def test_the_sets_of_a_run_are_bounded_together() -> None:
     assert _refused(*sets) == ('--set: the 5 KEY=VALUE together must be at most 256 KiB (262144 bytes), '
                                'got 300060 bytes')
     assert load_scenario(SCENARIO, sets=sets[:4]).description == 'x' * 60_000
+
+
+@pytest.mark.parametrize(('value', 'read'), [
+    ('1e3', 1000.0), ('1E-3', 0.001), ('-2.5e+4', -25000.0), ('.5', 0.5), ('+.5e3', 500.0), ('1.0e300', 1e300),
+    ('1.', 1.0), ('1e400', math.inf), ('.inf', math.inf), ('-.Inf', -math.inf), ('1_000.5', 1000.5),
+])
+def test_yaml_1_2_floats_are_floats(value: str, read: float) -> None:
+    path, parsed = parse_set(f'duration={value}')
+    assert path == ('command_source', 'duration')
+    assert type(parsed) is float and parsed == read
+
+
+@pytest.mark.parametrize(('value', 'read'), [
+    ('12', 12), ('-7', -7), ('+1', 1), ('1_000', 1000), ('0x1f', 31), ('0', 0),
+    ('1e', '1e'), ('e3', 'e3'), ('.e3', '.e3'), ('1.5.3', '1.5.3'), ('"1e3"', '1e3'),
+])
+def test_integers_stay_integers_and_other_text_strings(value: str, read: object) -> None:
+    parsed = parse_set(f'seed={value}')[1]
+    assert type(parsed) is type(read) and parsed == read
+
+
+def test_nan_is_a_float() -> None:
+    assert math.isnan(parse_set('duration=.NaN')[1])
+
+
+def test_1e3_is_a_duration_of_1000_s() -> None:
+    gnc = load_scenario(SCENARIO, sets=['duration=1e3', 'time_limit=2e3']).gnc
+    assert gnc is not None and gnc.duration == 1000.0
 
