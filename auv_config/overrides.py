@@ -10,11 +10,16 @@ bomb, no integer past Python's digit limit), at most ``MAX_VALUE_BYTES`` long, a
 run's ``KEY=VALUE`` at most ``MAX_TOTAL_BYTES``; a missing intermediate mapping is created. The
 changed mapping then goes through the same validation as the file, so a bad value gets the
 field's own error.
+
+The node processes of a run read its sets from a file (``write_set_file``, ``read_set_file``):
+one argument of a command line holds at most 128 KiB (Linux), less than a run's sets may have.
 """
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 from auv_config.errors import ConfigError
@@ -29,6 +34,9 @@ SOURCE_KEYS = ('type', 'duration', 'table', 'navigation', 'route', 'guidance', '
 MAX_VALUE_BYTES = 64 * 1024
 #: the most UTF-8 bytes all of a run's ``KEY=VALUE`` may have together
 MAX_TOTAL_BYTES = 256 * 1024
+#: the largest set file read: JSON writes a byte of KEY=VALUE as at most six (``\u0001``), and the
+#: quotes and comma of each (five bytes at least, ``seed=``) as fewer than it has bytes
+MAX_FILE_BYTES = 7 * MAX_TOTAL_BYTES
 
 
 def parse_set(text: str) -> tuple[tuple[str, ...], Any]:
@@ -86,3 +94,29 @@ def _size(text: str) -> int:
     """UTF-8 bytes of ``text`` (a command line's undecodable bytes, surrogates here, count 3)."""
     return len(text.encode('utf-8', 'surrogatepass'))
 
+
+def write_set_file(path: Path, sets: Sequence[str]) -> None:
+    """Write ``sets`` (``KEY=VALUE`` texts) to ``path`` as a JSON list, for ``read_set_file``."""
+    try:
+        path.write_text(json.dumps(list(sets)), encoding='ascii')
+    except OSError as exc:
+        raise ConfigError(f'--set: cannot write the set file {path}: {exc.strerror or exc}') from exc
+
+
+def read_set_file(path: Path) -> tuple[str, ...]:
+    """The ``KEY=VALUE`` texts of the set file at ``path`` (``write_set_file``); a ConfigError if
+    it cannot be read, is larger than ``MAX_FILE_BYTES`` or is not a JSON list of strings."""
+    try:
+        with path.open('rb') as stream:
+            data = stream.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise ConfigError(f'set_file: cannot read {path}: {exc.strerror or exc}') from exc
+    if len(data) > MAX_FILE_BYTES:
+        raise ConfigError(f'set_file {path}: must be at most {MAX_FILE_BYTES} bytes')
+    try:
+        sets = json.loads(data)
+    except (ValueError, RecursionError) as exc:
+        raise ConfigError(f'set_file {path}: must be a JSON list of KEY=VALUE strings ({exc})') from exc
+    if not isinstance(sets, list) or not all(isinstance(s, str) for s in sets):
+        raise ConfigError(f'set_file {path}: must be a JSON list of KEY=VALUE strings, got {shown(sets)}')
+    return tuple(sets)

@@ -17,6 +17,7 @@ import signal
 import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 import rclpy
@@ -37,6 +38,7 @@ from std_msgs.msg import String
 
 from auv_config.errors import ConfigError
 from auv_config.gnc import GncConfig
+from auv_config.overrides import read_set_file
 from auv_config.scenario import Scenario, load_scenario
 from auv_msgs_py import topics as tp
 from auv_msgs_py.node_kinds import RECORDER
@@ -79,7 +81,8 @@ class ScenarioNode(Node):
         self.declare_parameter('sea', '')
         self.declare_parameter('seed', -1)
         self.declare_parameter('mode', 'lockstep')
-        self.declare_parameter('set', '[]')        # JSON list of the run's --set KEY=VALUE
+        self.declare_parameter('set', '[]')        # in-process: JSON list of the run's --set KEY=VALUE
+        self.declare_parameter('set_file', '')     # in a process of its own: the file with that list
         self.declare_parameter('record_topics', [t.name for t in tp.CONTRACT])
         sea = self.get_parameter('sea').value or None
         seed = self.get_parameter('seed').value
@@ -88,7 +91,7 @@ class ScenarioNode(Node):
             sea=sea,
             seed=None if seed < 0 else seed,
             mode=self.get_parameter('mode').value,
-            sets=json.loads(self.get_parameter('set').value),
+            sets=self._sets(),
         )
         sc = self.scenario
         self.joint_names = sc.vehicle.actuator_names
@@ -108,6 +111,12 @@ class ScenarioNode(Node):
             self.create_subscription(DiagnosticStatus, tp.PLANT_STATUS.name, self._on_plant_status,
                                      to_rclpy(tp.PLANT_STATUS.qos))
         self._ready_timer = self.create_timer(0.02, self._check_ready, clock=self.steady)
+
+    def _sets(self) -> tuple[str, ...]:
+        """The run's ``--set KEY=VALUE``: the set file's (``set_file``, as the launcher passes them
+        to node processes: a command line is bounded) or else the ``set`` parameter's."""
+        path = self.get_parameter('set_file').value
+        return read_set_file(Path(path)) if path else tuple(json.loads(self.get_parameter('set').value))
 
     def require_gnc(self) -> GncConfig:
         """The scenario's closed-loop configuration; a ConfigError if it has none."""

@@ -6,9 +6,10 @@ ROS 2 install provides the package, else ``python -c`` calling the kind's entry 
 ``auv_msgs_py.node_kinds``) or a composed group of nodes on one executor (``--compose``,
 ``auv_ros.registry.run_kinds``; by default the lockstep loop in one process and the recorder
 in another, ``DEFAULT_COMPOSE`` says why) — with parameters from the scenario, a ROS_DOMAIN_ID
-leased for the run's life (``auv_ros.domains``: concurrent runs never share one) and
-localhost-only discovery. In-process: the same node classes on one EventsExecutor in this
-process. A monitor node follows /mission/status and /sim/plant_status (the plant's own steps
+leased for the run's life (``auv_ros.domains``: concurrent runs never share one),
+localhost-only discovery and the run's ``--set`` in a file of the bag's logs/ (``SET_FILE``),
+written before any of them starts. In-process: the same node classes on one EventsExecutor in
+this process. A monitor node follows /mission/status and /sim/plant_status (the plant's own steps
 and sim time); the run ends on mission complete/aborted, the plant's time limit or stall, a
 node dying, a wall-clock stall, or SIGINT/SIGTERM/SIGHUP to the launcher. Whatever ends it,
 node processes are stopped with SIGINT, the recorder's last so it sees everything (within a
@@ -29,7 +30,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TextIO
+from typing import IO, Any, TextIO
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -40,6 +41,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import String
 
+from auv_config.overrides import write_set_file
 from auv_config.scenario import Scenario
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
@@ -50,6 +52,10 @@ from auv_ros.runtime import LAUNCHER_PID, StopSignals, close_nodes, spin_until, 
 from auv_sim.errors import LaunchError
 
 STOP_ORDER_LAST = RECORDER
+#: the file of a multi-process run's ``--set KEY=VALUE`` (a JSON list) that its node processes
+#: read, in the bag's logs/ directory and kept with the logs: one argument of a command line
+#: holds at most 128 KiB (Linux), less than a run's sets may have (``auv_config.overrides``)
+SET_FILE = 'sets.json'
 #: the launcher's node (``Monitor``)
 MONITOR = 'auv_sim_monitor'
 #: named groups of ``--compose`` (each taken as far as the scenario has its nodes)
@@ -131,11 +137,20 @@ def isolated_env(domain_id: int) -> dict[str, str]:
     return env
 
 
+def set_file(bag: Path) -> Path:
+    """Where a multi-process run into ``bag`` keeps its sets for its node processes (``SET_FILE``)."""
+    return (bag / 'logs' / SET_FILE).absolute()
+
+
 def node_parameters(kind: str, opts: RunOptions, scenario: Scenario) -> dict[str, Any]:
-    """ROS parameters of one node of the run."""
+    """ROS parameters of one node of the run. The run's sets go as they are to a node in this
+    process (``--in-process``), as the path of the set file to a node process."""
     params: dict[str, Any] = {'scenario': opts.scenario_ref, 'mode': opts.mode, 'seed': scenario.seed,
-                              'sea': opts.sea or '',   # '' the scenario's own (it may be inline)
-                              'set': json.dumps(list(opts.sets))}
+                              'sea': opts.sea or ''}   # '' the scenario's own (it may be inline)
+    if opts.in_process:
+        params['set'] = json.dumps(list(opts.sets))
+    else:
+        params['set_file'] = str(set_file(opts.bag))
     if kind == RECORDER:
         params['bag'] = str(opts.bag)
     if kind == 'plant':   # every other node, and the launcher's monitor
@@ -382,13 +397,28 @@ def _died(procs: dict[str, subprocess.Popen[bytes]], log_dir: Path) -> str | Non
     return None
 
 
+def _start(label: str, command: list[str], env: dict[str, str], log: IO[bytes],
+           lease_fd: int) -> subprocess.Popen[bytes]:
+    """Start the process of group ``label``, logging to ``log``; a LaunchError if the system
+    refuses (the caller stops the processes already started)."""
+    try:
+        # the nodes inherit the domain lease: it is not leased again while any of them lives
+        return subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                                pass_fds=(lease_fd,))
+    except OSError as exc:
+        raise LaunchError(f'node process {label!r}: cannot start it: {exc.strerror or exc}') from exc
+
+
 def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout) -> RunResult:
-    """Every node in its own process, or in the process of its group (``opts.compose``), supervised."""
-    groups = process_groups(scenario.nodes, opts.compose)
+    """Every node in its own process, or in the process of its group (``opts.compose``), supervised.
+    The command lines are made before anything starts; the set file (``SET_FILE``) is written
+    before the first node process starts."""
+    commands = {group_label(g): group_command(g, opts, scenario) for g in process_groups(scenario.nodes, opts.compose)}
     with lease_domain() as lease, StopSignals() as signals:
         env = isolated_env(lease.domain_id)
         log_dir = opts.bag / 'logs'
         log_dir.mkdir(parents=True, exist_ok=True)
+        write_set_file(set_file(opts.bag), opts.sets)
         procs: dict[str, subprocess.Popen[bytes]] = {}
         logs: list[Any] = []
         context = Context()
@@ -398,18 +428,12 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
         monitor = Monitor(context)
         executor.add_node(monitor)
         try:
-            for group in groups:
+            for label, command in commands.items():
                 if signals.received is not None:
                     break
-                label = group_label(group)
                 log = (log_dir / f'{label}.log').open('wb')
                 logs.append(log)
-                # the nodes inherit the domain lease: it is not leased again while any of them lives
-                procs[label] = subprocess.Popen(
-                    group_command(group, opts, scenario),
-                    env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
-                    pass_fds=(lease.fileno(),),
-                )
+                procs[label] = _start(label, command, env, log, lease.fileno())
             progress = Progress(scenario.duration, out, opts.quiet)
             start = time.monotonic()
             monitor.last_progress = start + opts.startup_timeout - opts.stall_timeout

@@ -12,6 +12,7 @@ from regression_runs import plain
 
 from auv_analysis.analysis import analyze
 from auv_bag.reader import read_bag
+from auv_config.overrides import read_set_file
 from auv_config.scenario import load_scenario
 from auv_sim.launcher import DEFAULT_COMPOSE, RunOptions, process_groups, run_multi_process
 
@@ -47,3 +48,16 @@ def test_composed_graphs_fly_the_same_route_as_one_process_per_node(tmp_path: Pa
     np.testing.assert_array_equal(truths['groups'], truths['none'])
     assert metrics['none']['route']['reached'] == [1]
     assert metrics['default'] == metrics['none'] == metrics['groups']
+
+
+def test_sets_past_the_command_line_limit_reach_the_nodes_through_the_set_file(tmp_path: Path) -> None:
+    """Three values of 60 kB, together more than one argument of a command line may be (128 KiB):
+    the nodes fly the short route they set, and the set file stays with the logs."""
+    sets = (*SHORT_ROUTE, *(f'description={c * 60_000}' for c in 'xyz'))
+    scenario = load_scenario('gao2012_s_route', sets=sets)
+    bag = tmp_path / 'bag'
+    result = run_multi_process(scenario, RunOptions('gao2012_s_route', None, None, 'lockstep', bag, quiet=True,
+                                                    sets=sets, compose=('loop',)))
+    assert result.ok, result.reason
+    assert result.mission['state'] == 'complete' and float(result.plant['sim_time']) < 40.0
+    assert read_set_file(bag / 'logs' / 'sets.json') == sets

@@ -1,15 +1,17 @@
 """``--set KEY=VALUE``: the value read as a configuration file is (one line naming the set and
-what is allowed, never a traceback), its size bounded, and YAML 1.2's floats read as floats."""
+what is allowed, never a traceback), its size bounded, YAML 1.2's floats read as floats, and the
+set file the launcher hands its node processes."""
 
 from __future__ import annotations
 
 import math
 from itertools import pairwise
+from pathlib import Path
 
 import pytest
 
 from auv_config.errors import ConfigError
-from auv_config.overrides import parse_set
+from auv_config.overrides import MAX_FILE_BYTES, parse_set, read_set_file, write_set_file
 from auv_config.scenario import load_scenario
 
 SCENARIO = 'guo2003_square'
@@ -95,3 +97,41 @@ def test_1e3_is_a_duration_of_1000_s() -> None:
     gnc = load_scenario(SCENARIO, sets=['duration=1e3', 'time_limit=2e3']).gnc
     assert gnc is not None and gnc.duration == 1000.0
 
+
+def test_a_set_file_gives_back_the_sets_written(tmp_path: Path) -> None:
+    sets = ('seed=3', 'description="tab\there, é, 漢, \\u0001"', 'route.waypoints=[[0, 0], [1e3, 5]]', 'name=')
+    write_set_file(tmp_path / 'sets.json', sets)
+    assert read_set_file(tmp_path / 'sets.json') == sets
+    write_set_file(tmp_path / 'none.json', ())
+    assert read_set_file(tmp_path / 'none.json') == ()
+
+
+@pytest.mark.parametrize(('content', 'message'), [
+    (b'{"seed": 3}', "must be a JSON list of KEY=VALUE strings, got {'seed': 3}"),
+    (b'["seed=3", 4]', "must be a JSON list of KEY=VALUE strings, got ['seed=3', 4]"),
+    (b'["seed=3"', "must be a JSON list of KEY=VALUE strings (Expecting ',' delimiter: line 1 column 10 (char 9))"),
+    (b'\xff\xfe\x00', "must be a JSON list of KEY=VALUE strings ('utf-16-le' codec can't decode byte 0x00 in "
+                      'position 2: truncated data)'),
+    (b'[' * 200_000, 'must be a JSON list of KEY=VALUE strings (maximum recursion depth exceeded while decoding '
+                     'a JSON array from a unicode string)'),
+    (b' ' * (MAX_FILE_BYTES + 1), 'must be at most 1835008 bytes'),
+])
+def test_a_bad_set_file_is_refused_in_one_line(tmp_path: Path, content: bytes, message: str) -> None:
+    path = tmp_path / 'sets.json'
+    path.write_bytes(content)
+    with pytest.raises(ConfigError) as info:
+        read_set_file(path)
+    assert str(info.value) == f'set_file {path}: {message}'
+
+
+def test_a_missing_set_file_is_one_line(tmp_path: Path) -> None:
+    with pytest.raises(ConfigError) as info:
+        read_set_file(tmp_path / 'gone.json')
+    assert str(info.value) == f'set_file: cannot read {tmp_path / "gone.json"}: No such file or directory'
+
+
+def test_an_unwritable_set_file_is_one_line(tmp_path: Path) -> None:
+    with pytest.raises(ConfigError) as info:
+        write_set_file(tmp_path / 'no' / 'sets.json', ('seed=3',))
+    assert str(info.value) == (f'--set: cannot write the set file {tmp_path / "no" / "sets.json"}: '
+                               'No such file or directory')
