@@ -48,6 +48,8 @@ def _parser() -> argparse.ArgumentParser:
                      help='multi-process: nodes sharing one process and executor, comma-separated kinds or a group '
                           '(all, loop, gnc; none: every node alone); repeatable (default: all)')
     run.add_argument('--quiet', action='store_true', help='no progress lines')
+    run.add_argument('--domain', type=int, help='the ROS domain to run in, 0..232 (default: ROS_DOMAIN_ID if set, '
+                                                'else a free one of 1..101); refused while another run holds it')
     run.add_argument('--analyze', action='store_true', help='analyse the bag at the end (BAG/analysis/)')
     sub.add_parser('list', help='list scenarios')
     check = sub.add_parser('check', help='validate a scenario (and its vehicle, sea and sensors) without running it')
@@ -218,6 +220,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.headless:
         return _run_headless(scenario)
     from auv_bag.recover import bag_state
+    from auv_ros.domains import requested_domain
     from auv_sim.launcher import DEFAULT_COMPOSE, RunOptions, check_bag_target, run_in_process, run_multi_process
 
     if args.bag == '':
@@ -227,7 +230,8 @@ def _run(args: argparse.Namespace) -> int:
     ref = Path(args.scenario)
     opts = RunOptions(str(ref.absolute()) if ref.is_file() else args.scenario, args.sea, args.seed, args.mode, bag,
                       args.in_process, quiet=args.quiet, sets=tuple(args.sets),
-                      compose=tuple(args.compose) if args.compose else DEFAULT_COMPOSE)
+                      compose=tuple(args.compose) if args.compose else DEFAULT_COMPOSE,
+                      domain=requested_domain(args.domain, os.environ))
     how = 'in-process' if args.in_process else 'multi-process'
     print(f'running {scenario.name} (sea {scenario.sea.name}, seed {scenario.seed}, {args.mode}, {how})',
           flush=True)

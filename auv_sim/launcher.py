@@ -105,6 +105,7 @@ class RunOptions:
     #: multi-process: the groups of nodes that share a process (``--compose``), each a group name
     #: of ``GROUPS`` or comma-separated node kinds; every other node runs in a process of its own
     compose: tuple[str, ...] = DEFAULT_COMPOSE
+    domain: int | None = None      # the ROS domain asked for (None: any free one), leased either way
 
 
 @dataclass
@@ -348,11 +349,19 @@ class _Watch:
         return None
 
 
+def _announce(domain: int, opts: RunOptions, out: TextIO) -> None:
+    """Say at start where the run's graph is, so that a tool (or a node of one's own) can join it."""
+    if not opts.quiet:
+        print(f'ROS domain  : {domain} (join it with ROS_DOMAIN_ID={domain} '
+              'ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST)', file=out, flush=True)
+
+
 def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout) -> RunResult:
     """All nodes and the monitor on one EventsExecutor in this process."""
     from auv_ros.registry import node_class
 
-    with lease_domain() as lease, StopSignals() as signals:
+    with lease_domain(asked=opts.domain) as lease, StopSignals() as signals:
+        _announce(lease.domain_id, opts, out)
         context = Context()
         rclpy.init(context=context, domain_id=lease.domain_id, signal_handler_options=SignalHandlerOptions.NO)
         os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
@@ -414,7 +423,8 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
     The command lines are made before anything starts; the set file (``SET_FILE``) is written
     before the first node process starts."""
     commands = {group_label(g): group_command(g, opts, scenario) for g in process_groups(scenario.nodes, opts.compose)}
-    with lease_domain() as lease, StopSignals() as signals:
+    with lease_domain(asked=opts.domain) as lease, StopSignals() as signals:
+        _announce(lease.domain_id, opts, out)
         env = isolated_env(lease.domain_id)
         log_dir = opts.bag / 'logs'
         log_dir.mkdir(parents=True, exist_ok=True)

@@ -1,5 +1,6 @@
 """Shared fixtures: every test that touches ROS gets a leased domain of its own (``auv_ros.domains``:
-never one another run on this host holds) and localhost discovery."""
+never one another run on this host holds) and localhost discovery. A ``ROS_DOMAIN_ID`` of the
+shell is dropped: a run asked for one domain would refuse to share it with the next test's run."""
 
 from __future__ import annotations
 
@@ -14,9 +15,7 @@ from repo_paths import SCENARIOS
 from auv_ros.domains import lease_domain
 
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-_SESSION_DOMAIN = lease_domain()   # held for the test session's life; the kernel frees it at exit
-os.environ['ROS_DOMAIN_ID'] = str(_SESSION_DOMAIN.domain_id)
-
+os.environ.pop('ROS_DOMAIN_ID', None)
 
 
 @pytest.fixture

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import subprocess
 import sys
 import time
@@ -34,6 +35,7 @@ from auv_msgs_py.types import (
     SlidingState,
 )
 from auv_ros import messages as mm
+from auv_ros.domains import lease_domain
 from auv_ros.registry import node_class
 from auv_ros.runtime import ros_type
 from auv_sim.launcher import RunOptions, run_in_process
@@ -160,3 +162,21 @@ def test_multi_process_launcher_end_to_end(short_scenario, tmp_path: Path) -> No
     assert truth[-1, 0] == 20.0 and len(truth) == 401
     leftovers = subprocess.run(['pgrep', '-f', str(path)], capture_output=True, text=True, check=False)
     assert leftovers.stdout.strip() == ''
+
+
+def test_a_run_in_the_domain_it_asks_for(short_scenario, tmp_path: Path) -> None:
+    path = short_scenario('turning_circle', 5.0)
+    cli = [sys.executable, '-m', 'auv_sim.cli', 'run', str(path), '--in-process']
+    with lease_domain() as held:   # another run's
+        refused = subprocess.run([*cli, '--domain', str(held.domain_id), '--bag', str(tmp_path / 'a')],
+                                 capture_output=True, text=True, timeout=120, check=False)
+        domain = held.domain_id
+    assert refused.returncode == 2 and refused.stdout.count('\n') == 1 and refused.stdout.startswith('running ')
+    assert refused.stderr.startswith(f'auv-sim: ROS domain {domain} is held by another auv_gnc run')
+    assert not (tmp_path / 'a').exists()
+    env = {**os.environ, 'ROS_DOMAIN_ID': str(domain)}
+    ran = subprocess.run([*cli, '--bag', str(tmp_path / 'b')], capture_output=True, text=True, timeout=120,
+                         check=False, env=env)
+    assert ran.returncode == 0, ran.stdout + ran.stderr
+    assert (f'ROS domain  : {domain} (join it with ROS_DOMAIN_ID={domain} ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST)'
+            in ran.stdout.splitlines())

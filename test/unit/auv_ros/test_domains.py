@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from auv_ros.domains import DomainError, lease_domain
+from auv_ros.domains import DomainError, lease_domain, requested_domain
 
 
 @pytest.fixture
@@ -67,3 +67,35 @@ def test_an_unusable_lock_directory_is_one_clear_error(tmp_path: Path, monkeypat
     monkeypatch.setenv('AUV_GNC_DOMAIN_LOCKS', str(blocker / 'locks'))
     with pytest.raises(DomainError, match=r'ROS domain locks: cannot use .*set AUV_GNC_DOMAIN_LOCKS'):
         lease_domain()
+
+
+def test_an_asked_domain_is_leased_as_any_other(locks: Path) -> None:
+    with lease_domain(asked=0) as zero, lease_domain(asked=232) as last:
+        assert (zero.domain_id, last.domain_id) == (0, 232)
+        with pytest.raises(DomainError, match=rf'^ROS domain 0 is held by another auv_gnc run \(locks in {locks}\): '
+                                              r'choose another --domain \(or ROS_DOMAIN_ID\), or leave it out for a '
+                                              r'free one$'):
+            lease_domain(asked=0)
+        with lease_domain(1, 1) as free:              # an asked domain is not one of the free ones' to take
+            assert free.domain_id == 1
+    with lease_domain(asked=0) as again:
+        assert again.domain_id == 0
+
+
+@pytest.mark.parametrize(('option', 'environ', 'expected'), [
+    (None, {}, None), (None, {'ROS_DOMAIN_ID': ''}, None), (None, {'ROS_DOMAIN_ID': '42'}, 42),
+    (7, {'ROS_DOMAIN_ID': '42'}, 7), (0, {}, 0),
+])
+def test_the_domain_a_run_asks_for(option: int | None, environ: dict[str, str], expected: int | None) -> None:
+    assert requested_domain(option, environ) == expected
+
+
+@pytest.mark.parametrize(('option', 'environ', 'message'), [
+    (233, {}, "--domain: must be an integer in [0, 232], got '233'"),
+    (-1, {}, "--domain: must be an integer in [0, 232], got '-1'"),
+    (None, {'ROS_DOMAIN_ID': 'x'}, "ROS_DOMAIN_ID: must be an integer in [0, 232], got 'x'"),
+])
+def test_a_domain_out_of_range_is_one_line(option: int | None, environ: dict[str, str], message: str) -> None:
+    with pytest.raises(DomainError) as err:
+        requested_domain(option, environ)
+    assert str(err.value) == message
