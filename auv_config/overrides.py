@@ -28,7 +28,7 @@ from auv_config.files import parse_yaml
 
 #: the keys of a scenario's top level (all it may have), and of its command source, that a path may start with
 TOP_KEYS = ('name', 'description', 'vehicle', 'sea', 'seed', 'time_limit', 'timing', 'initial', 'sensors',
-            'nodes', 'command_source', 'disturbance', 'obstacles', 'model_error', 'water_depth')
+            'nodes', 'command_source', 'disturbance', 'obstacles', 'model_error', 'water_depth', 'external')
 SOURCE_KEYS = ('type', 'duration', 'table', 'navigation', 'route', 'guidance', 'controllers', 'fixed', 'safe')
 #: the longest VALUE of one ``--set``, UTF-8 bytes (a route of a thousand waypoints is ~20 kB)
 MAX_VALUE_BYTES = 64 * 1024

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from auv_config.disturbance import parse_disturbance
 from auv_config.errors import ConfigError
+from auv_config.external import parse_external
 from auv_config.fields import ANGLE_DEG, DEPTH_M, DISTANCE_M, Fields, shown
 from auv_config.files import config_dir, is_file, read_yaml
 from auv_config.gnc import GncConfig, parse_gnc
@@ -89,6 +90,9 @@ class Scenario:
     sensor_preset: str = ''
     #: the seabed's depth (m): a DVL above its maximum altitude loses bottom lock (inf: not modelled)
     water_depth: float = math.inf
+    #: kinds whose node is the user's own process (``auv_config.external``): kind → its command
+    #: line, or None for one the user starts by hand
+    external: Mapping[str, tuple[str, ...] | None] = field(default_factory=dict)
 
     @property
     def duration(self) -> float:
@@ -275,6 +279,7 @@ def load_scenario(
                                   'scenario\'s obstacles section (obstacles: {sensor, list})')
     model_error, plant_vehicle = (parse_model_error(f.sub('model_error'), vehicle) if f.has('model_error')
                                   else ({}, None))
+    nodes = _nodes(f, kind, gnc, {'obstacles'} if f.has('obstacles') else set())
     return Scenario(
         name=_name(f),
         description=f.string('description', ''),
@@ -287,7 +292,7 @@ def load_scenario(
         sensors=sensors,
         sensor_preset=preset,
         water_depth=f.number('water_depth', low=0.0, high=DEPTH_M) if f.has('water_depth') else math.inf,
-        nodes=_nodes(f, kind, gnc, {'obstacles'} if f.has('obstacles') else set()),
+        nodes=nodes,
         open_loop=_open_loop(source, vehicle, time_limit) if kind == 'open_loop' else None,
         gnc=gnc,
         mode=mode,
@@ -295,5 +300,6 @@ def load_scenario(
         obstacles=parse_obstacles(f.sub('obstacles'), timing.control_period) if f.has('obstacles') else None,
         model_error=model_error,
         plant_vehicle=plant_vehicle,
+        external=parse_external(f, nodes),
     )
 

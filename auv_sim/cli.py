@@ -15,6 +15,7 @@ from auv_analysis.errors import AnalysisError
 from auv_bag.errors import BagError, BagReadError
 from auv_campaign.errors import CampaignError
 from auv_config.errors import ConfigError
+from auv_config.external import external_set
 from auv_config.scenario import MODES, Scenario, list_scenarios, load_scenario
 from auv_config.sensors import list_presets, preset_description
 from auv_dynamics.errors import DivergenceError
@@ -48,6 +49,10 @@ def _parser() -> argparse.ArgumentParser:
                      help='multi-process: nodes sharing one process and executor, comma-separated kinds or a group '
                           '(all, loop, gnc; none: every node alone); repeatable (default: all)')
     run.add_argument('--quiet', action='store_true', help='no progress lines')
+    run.add_argument('--external', action='append', default=[], metavar='KIND[=COMMAND]',
+                     help='run your own process as the node of KIND (any kind but the plant): the launcher starts '
+                          'COMMAND with the run\'s environment and parameters, or, without COMMAND, says how to start '
+                          'it and waits for it (the same as --set external.KIND=COMMAND)')
     run.add_argument('--domain', type=int, help='the ROS domain to run in, 0..232 (default: ROS_DOMAIN_ID if set, '
                                                 'else a free one of 1..101); refused while another run holds it')
     run.add_argument('--analyze', action='store_true', help='analyse the bag at the end (BAG/analysis/)')
@@ -216,6 +221,9 @@ def _run(args: argparse.Namespace) -> int:
         raise LaunchError('--compose: only for a multi-process run (not with --in-process or --headless)')
     if args.headless and (args.bag is not None or args.analyze):
         raise LaunchError('--headless records no bag: drop --bag/--analyze, or run the node graph')
+    if args.headless and args.external:
+        raise LaunchError('--external: a headless run has no nodes to replace; run the node graph')
+    args.sets = [*args.sets, *(external_set(e) for e in args.external)]
     scenario = load_scenario(args.scenario, sea=args.sea, seed=args.seed, mode=args.mode, sets=args.sets)
     if args.headless:
         return _run_headless(scenario)

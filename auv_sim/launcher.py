@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import os
+import shlex
 import shutil
 import signal
 import subprocess
@@ -356,19 +357,45 @@ def _announce(domain: int, opts: RunOptions, out: TextIO) -> None:
               'ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST)', file=out, flush=True)
 
 
+#: the label (and log file name) of an external node's process
+EXTERNAL = 'external-{kind}'
+
+
+def external_commands(scenario: Scenario, opts: RunOptions) -> dict[str, list[str]]:
+    """The command lines of the external nodes the launcher starts: each the scenario's command
+    with the ROS parameters the project's node of that kind would get."""
+    return {EXTERNAL.format(kind=kind): [*command, *_ros_args(node_parameters(kind, opts, scenario))]
+            for kind, command in scenario.external.items() if command is not None}
+
+
+def _invite(scenario: Scenario, opts: RunOptions, domain: int, out: TextIO) -> None:
+    """For each external node started by hand: how to start it, ready to paste (always printed);
+    ``$AUV_SIM_LAUNCHER_PID`` lets a node end with the run (the project's nodes watch it)."""
+    for kind, command in scenario.external.items():
+        if command is None:
+            params = ' '.join(shlex.quote(a) for a in _ros_args(node_parameters(kind, opts, scenario)))
+            print(f'waiting for : your {kind} node, within {opts.startup_timeout:g} s; start it in the run\'s '
+                  f'domain, e.g.\n  ROS_DOMAIN_ID={domain} ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST '
+                  f'{LAUNCHER_PID}={os.getpid()} <your command> {params}', file=out, flush=True)
+
+
 def run_in_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout) -> RunResult:
     """All nodes and the monitor on one EventsExecutor in this process."""
     from auv_ros.registry import node_class
 
+    if any(c is not None for c in scenario.external.values()):
+        raise LaunchError('external: a node started from its command needs a multi-process run (drop --in-process); '
+                          'one started by hand (null) can join an in-process run')
     with lease_domain(asked=opts.domain) as lease, StopSignals() as signals:
         _announce(lease.domain_id, opts, out)
+        _invite(scenario, opts, lease.domain_id, out)
         context = Context()
         rclpy.init(context=context, domain_id=lease.domain_id, signal_handler_options=SignalHandlerOptions.NO)
         os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
         executor = EventsExecutor(context=context)
         nodes = []
         try:
-            for kind in scenario.nodes:
+            for kind in (n for n in scenario.nodes if n not in scenario.external):
                 node = node_class(kind)(context, node_parameters(kind, opts, scenario))
                 nodes.append(node)
                 executor.add_node(node)
@@ -422,9 +449,12 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
     """Every node in its own process, or in the process of its group (``opts.compose``), supervised.
     The command lines are made before anything starts; the set file (``SET_FILE``) is written
     before the first node process starts."""
-    commands = {group_label(g): group_command(g, opts, scenario) for g in process_groups(scenario.nodes, opts.compose)}
+    own = [n for n in scenario.nodes if n not in scenario.external]
+    commands = {group_label(g): group_command(g, opts, scenario) for g in process_groups(own, opts.compose)}
+    commands.update(external_commands(scenario, opts))
     with lease_domain(asked=opts.domain) as lease, StopSignals() as signals:
         _announce(lease.domain_id, opts, out)
+        _invite(scenario, opts, lease.domain_id, out)
         env = isolated_env(lease.domain_id)
         log_dir = opts.bag / 'logs'
         log_dir.mkdir(parents=True, exist_ok=True)
