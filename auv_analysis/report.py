@@ -3,8 +3,10 @@ bag, or one table and overlay figures across several."""
 
 from __future__ import annotations
 
+import json
 import math
-from collections.abc import Callable, Sequence
+import shlex
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -70,6 +72,11 @@ def _report_md(bag: Path, an: Analysis, figures: dict[str, Path], skipped: dict[
     meta = {k: v for k, v in m['bag'].items() if k in ('scenario', 'sea', 'seed', 'mode')}
     lines.append(f'{m["bag"]["messages"]} messages on {len(m["bag"]["topics"])} topics'
                  + (f'; {", ".join(f"{k} {v}" for k, v in meta.items())}' if meta else '') + '.')
+    external = external_nodes(m['bag'])
+    if external:
+        lines.append('Nodes of the user\'s own: ' + '; '.join(
+            f'{kind} (`{shlex.join(command)}`)' if command else f'{kind} (started by hand)'
+            for kind, command in external.items()) + '.')
     if 'mission' in m:
         lines.append(f'Mission **{m["mission"]["state"]}**: {m["mission"]["reason"]}.')
     if 'lockstep' in m:
@@ -200,6 +207,17 @@ def compare_bags(bags: Sequence[Path], out: Path, fmt: str = 'png') -> Report:
 
 
 def _label(bag: Path, meta: dict[str, str]) -> str:
-    if 'scenario' in meta:
-        return f'{meta["scenario"]} ({meta.get("sea", "?")}, seed {meta.get("seed", "?")})'
-    return bag.name
+    if 'scenario' not in meta:
+        return bag.name
+    external = external_nodes(meta)
+    own = f' [own {", ".join(external)}]' if external else ''
+    return f'{meta["scenario"]}{own} ({meta.get("sea", "?")}, seed {meta.get("seed", "?")})'
+
+
+def external_nodes(meta: Mapping[str, Any]) -> dict[str, list[str] | None]:
+    """The recorder's ``external`` entry: kind → command (None: started by hand); {} if none or unreadable."""
+    try:
+        value = json.loads(meta.get('external') or '{}')
+    except ValueError:
+        return {}
+    return value if isinstance(value, dict) else {}

@@ -37,13 +37,16 @@ class RecorderNode(ScenarioNode):
             custom['planes'] = json.dumps({plane: list(joints) for plane, joints in sc.gnc.driven.items()})
             switching = sc.gnc.route.switching
             custom['switching'] = json.dumps({'rule': switching.rule.value, 'threshold': switching.threshold})
-            designs = sc.gnc.designs
+            # a plane flown by a node of the user's own has no design of the project's
+            designs = {p: d for p, d in sc.gnc.designs.items() if f'{p}_controller' not in sc.external}
             if designs:
                 custom['designs'] = json.dumps(designs)
             profile = sc.gnc.depth_profile
             if profile is not None:
                 custom['depth_profile'] = json.dumps([list(p) for p in zip(profile.distances, profile.depths,
                                                                             strict=True)])
+        if sc.external:   # which nodes were the user's own, and their commands (None: started by hand)
+            custom['external'] = json.dumps({k: list(v) if v is not None else None for k, v in sc.external.items()})
         self.bag = BagWriter(Path(path), topics, custom_data=custom)
         self._latest = 0
         for topic in topics:

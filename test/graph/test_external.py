@@ -4,6 +4,7 @@ cannot be external is refused before anything starts."""
 
 from __future__ import annotations
 
+import json
 import os
 import shlex
 import subprocess
@@ -12,7 +13,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from launch_helpers import bag_truth
+
+from auv_analysis.report import analyze_bag, compare_bags
 
 pytestmark = pytest.mark.graph
 
@@ -35,6 +39,16 @@ def test_an_external_node_flies_the_run_its_builtin_would(tmp_path: Path) -> Non
     assert not (tmp_path / 'builtin' / 'logs' / 'external-heading_controller.log').exists()
     a, b = bag_truth(tmp_path / 'builtin'), bag_truth(tmp_path / 'external')
     assert len(a) == len(b) == 121 and np.array_equal(a, b)
+    # the bag says whose the node was, and keeps no design of the project's for its plane
+    meta = yaml.safe_load((tmp_path / 'external' / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert json.loads(meta['custom_data']['external']) == {'heading_controller': shlex.split(OWN_HEADING)}
+    assert 'heading' not in json.loads(meta['custom_data'].get('designs', '{}'))
+    report = analyze_bag(tmp_path / 'external').out / 'report.md'
+    assert f"Nodes of the user's own: heading_controller (`{shlex.join(shlex.split(OWN_HEADING))}`)." in \
+        report.read_text()
+    table = compare_bags([tmp_path / 'builtin', tmp_path / 'external'], tmp_path / 'cmp').out / 'comparison.md'
+    rows = [r.split(' | ')[0] for r in table.read_text().splitlines() if r.startswith('| gao2012')]
+    assert rows == ['| gao2012_s_route (calm, seed 1)', '| gao2012_s_route [own heading_controller] (calm, seed 1)']
 
 
 def test_a_node_started_by_hand_is_told_how_to_join(tmp_path: Path) -> None:
