@@ -20,6 +20,7 @@ from typing import Any
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy._rclpy_pybind11 import InvalidHandle, RCLError
 from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
@@ -35,6 +36,7 @@ from rclpy.task import Future
 from std_msgs.msg import String
 
 from auv_config.errors import ConfigError
+from auv_config.fields import shown
 from auv_config.gnc import GncConfig
 from auv_config.overrides import read_set_file
 from auv_config.scenario import Scenario, load_scenario
@@ -67,6 +69,25 @@ def graph_spec(scenario: Scenario) -> graph.GraphSpec:
     return graph.GraphSpec(gnc.nav_inputs if gnc is not None else (), sensors, reads=reads)
 
 
+def sets_parameter(value: object) -> tuple[str, ...]:
+    """The ``KEY=VALUE`` texts of the ``set`` parameter's value: a JSON list of strings in a string
+    (what the launcher passes), or a string array (``-p set:="['a=1','b=2']"``); no sets for an
+    empty array (``-p set:=[]``: ROS leaves the parameter unset) or an empty string. A ConfigError
+    for anything else."""
+    if value is None or value == '':
+        return ()
+    if isinstance(value, str):
+        try:
+            value = json.loads(value)
+        except (ValueError, RecursionError) as exc:
+            msg = f'parameter set: must be a string array or a JSON list of KEY=VALUE strings ({exc})'
+            raise ConfigError(msg) from exc
+    if not isinstance(value, list) or not all(isinstance(s, str) for s in value):
+        msg = f'parameter set: must be a string array or a JSON list of KEY=VALUE strings, got {shown(value)}'
+        raise ConfigError(msg)
+    return tuple(value)
+
+
 class ScenarioNode(Node):
     """A node of a scenario graph: loads the scenario and takes part in the barrier."""
 
@@ -79,7 +100,8 @@ class ScenarioNode(Node):
         self.declare_parameter('sea', '')
         self.declare_parameter('seed', -1)
         self.declare_parameter('mode', 'lockstep')
-        self.declare_parameter('set', '[]')        # in-process: JSON list of the run's --set KEY=VALUE
+        # in-process: the run's --set KEY=VALUE, a JSON list in a string or a string array
+        self.declare_parameter('set', '[]', ParameterDescriptor(dynamic_typing=True))
         self.declare_parameter('set_file', '')     # in a process of its own: the file with that list
         self.declare_parameter('record_topics', [t.name for t in tp.CONTRACT])
         sea = self.get_parameter('sea').value or None
@@ -114,7 +136,7 @@ class ScenarioNode(Node):
         """The run's ``--set KEY=VALUE``: the set file's (``set_file``, as the launcher passes them
         to node processes: a command line is bounded) or else the ``set`` parameter's."""
         path = self.get_parameter('set_file').value
-        return read_set_file(Path(path)) if path else tuple(json.loads(self.get_parameter('set').value))
+        return read_set_file(Path(path)) if path else sets_parameter(self.get_parameter('set').value)
 
     def require_gnc(self) -> GncConfig:
         """The scenario's closed-loop configuration; a ConfigError if it has none."""
