@@ -7,6 +7,9 @@ waits until every endpoint it has is matched to at least the number of peers thi
 for the scenario's node set, then announces itself on /sim/ready; the plant starts stepping
 only when all expected nodes have announced themselves and its own endpoints are matched. A
 normal lockstep run therefore loses no message and times out on no step.
+
+A node that waits says why every few seconds: which of its endpoints lack peers (``unmatched``)
+and, the plant, what each node it waits for lacks as the ROS graph shows it (``waiting_report``).
 """
 
 from __future__ import annotations
@@ -69,3 +72,76 @@ def expected_peers(nodes: Sequence[str], me: str, spec: GraphSpec) -> tuple[dict
     subs = {t: sum(t in o.subscribes for o in others) for t in mine.publishes}
     pubs = {t: sum(t in o.publishes for o in others) for t in mine.subscribes}
     return subs, pubs
+
+
+@dataclass(frozen=True)
+class GraphView:
+    """What a node sees of the ROS graph at one moment: the names of the nodes in it, and per
+    topic the names of the nodes with a publisher (a subscription) on it."""
+
+    nodes: frozenset[str]
+    publishers: Mapping[str, tuple[str, ...]]
+    subscribers: Mapping[str, tuple[str, ...]]
+
+
+def _peers(role: str, topic: str, have: int, want: int) -> str:
+    """``no publisher on /x`` or ``1 of 2 publishers on /x``."""
+    return f'no {role} on {topic}' if have == 0 else f'{have} of {want} {role}s on {topic}'
+
+
+def unmatched(want_subs: Mapping[str, int], have_subs: Mapping[str, int],
+              want_pubs: Mapping[str, int], have_pubs: Mapping[str, int]) -> tuple[str, ...]:
+    """A node's endpoints matched to fewer peers than ``expected_peers`` predicts, one text each
+    (``no subscriber on /x matched``, ``1 of 2 publishers on /y matched``), its publishers first;
+    none when every endpoint is matched. ``have_*``: the peers matched per topic."""
+    return tuple(f'{_peers(role, t, have[t], n)} matched'
+                 for role, want, have in (('subscriber', want_subs, have_subs), ('publisher', want_pubs, have_pubs))
+                 for t, n in want.items() if have[t] < n)
+
+
+#: what ``lacking`` says of a node that is up with everything it needs but has not announced itself
+NOT_ANNOUNCED = 'up, but not announced on /sim/ready'
+
+
+def _others(names: tuple[str, ...], kind: str) -> int:
+    return sum(n != kind for n in names)
+
+
+def _listed(verb: str, topics: Sequence[str]) -> list[str]:
+    return [f'{verb} {", ".join(topics)}'] if topics else []
+
+
+def lacking(kind: str, nodes: Sequence[str], spec: GraphSpec, view: GraphView) -> str:
+    """Why a node of ``kind`` may not have announced itself on /sim/ready yet, as ``view`` shows
+    the graph: that no node of that name is in it (and which topics it should publish and
+    subscribe); or the endpoints of its kind it lacks (``not publishing /a, /b; not subscribed
+    to /c``); or the peers its endpoints lack (``no publisher on /c; 1 of 2 subscribers on /a``);
+    or else ``NOT_ANNOUNCED``. A name that is no node kind of the scenario's ``nodes`` (the
+    launcher's monitor, a user's node) has no endpoints to check."""
+    mine = endpoints(kind, spec) if kind in nodes else Endpoints((), ())
+    if kind not in view.nodes:
+        should = _listed('publish', mine.publishes) + _listed('subscribe', mine.subscribes)
+        return f'no node {kind!r} in the graph' + (f' (it should {" and ".join(should)})' if should else '')
+    own = (_listed('not publishing', [t for t in mine.publishes if kind not in view.publishers.get(t, ())])
+           + _listed('not subscribed to', [t for t in mine.subscribes if kind not in view.subscribers.get(t, ())]))
+    if own or kind not in nodes:
+        return '; '.join(own) or NOT_ANNOUNCED
+    want_subs, want_pubs = expected_peers(nodes, kind, spec)
+    have_subs = {t: _others(view.subscribers.get(t, ()), kind) for t in want_subs}
+    have_pubs = {t: _others(view.publishers.get(t, ()), kind) for t in want_pubs}
+    peers = [_peers('subscriber', t, have_subs[t], n) for t, n in want_subs.items() if have_subs[t] < n]
+    peers += [_peers('publisher', t, have_pubs[t], n) for t, n in want_pubs.items() if have_pubs[t] < n]
+    return '; '.join(peers) or NOT_ANNOUNCED
+
+
+def watched_topics(waiting_for: Iterable[str], nodes: Sequence[str], spec: GraphSpec) -> tuple[str, ...]:
+    """The topics ``lacking`` looks at for the nodes of ``waiting_for``: their kinds' endpoints."""
+    ends = [endpoints(k, spec) for k in waiting_for if k in nodes]
+    return tuple(dict.fromkeys(t for e in ends for t in (*e.publishes, *e.subscribes)))
+
+
+def waiting_report(waiting_for: Iterable[str], nodes: Sequence[str], spec: GraphSpec,
+                   view: GraphView) -> tuple[str, ...]:
+    """One line per node the plant still waits for (``waiting_for``, in name order):
+    ``waiting for <name>: <what it lacks>`` (``lacking``)."""
+    return tuple(f'waiting for {k}: {lacking(k, nodes, spec, view)}' for k in sorted(waiting_for))

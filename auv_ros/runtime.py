@@ -48,8 +48,18 @@ from auv_ros.process import LauncherWatch, StopSignals
 from auv_ros.qos import to_rclpy
 
 STEADY = ClockType.STEADY_TIME
+#: wall seconds between a waiting node's reports of what it waits for (parameter ``wait_report``)
+WAIT_REPORT_S = 5.0
 #: environment variable naming the launcher process a node watches (set by ``auv_sim.launcher``)
 LAUNCHER_PID = 'AUV_SIM_LAUNCHER_PID'
+
+
+def graph_view(node: Node, topics: Sequence[str]) -> graph.GraphView:
+    """What ``node`` sees of the ROS graph: its nodes' names and who publishes and subscribes ``topics``."""
+    return graph.GraphView(
+        frozenset(node.get_node_names()),
+        {t: tuple(i.node_name for i in node.get_publishers_info_by_topic(t)) for t in topics},
+        {t: tuple(i.node_name for i in node.get_subscriptions_info_by_topic(t)) for t in topics})
 
 
 def ros_type(topic: Topic) -> type:
@@ -104,6 +114,7 @@ class ScenarioNode(Node):
         self.declare_parameter('set', '[]', ParameterDescriptor(dynamic_typing=True))
         self.declare_parameter('set_file', '')     # in a process of its own: the file with that list
         self.declare_parameter('record_topics', [t.name for t in tp.CONTRACT])
+        self.declare_parameter('wait_report', WAIT_REPORT_S)   # wall s between "waiting for" logs; 0: none
         sea = self.get_parameter('sea').value or None
         seed = self.get_parameter('seed').value
         self.scenario: Scenario = load_scenario(
@@ -118,8 +129,8 @@ class ScenarioNode(Node):
         self.joint_fields = sc.vehicle.joint_fields
         spec = graph_spec(sc)
         self.record_topics = graph.recordable(sc.nodes, self.get_parameter('record_topics').value, spec)
-        self._want_subs, self._want_pubs = graph.expected_peers(
-            sc.nodes, self.kind, graph.GraphSpec(spec.nav_inputs, spec.sensors, self.record_topics, spec.reads))
+        self.graph_spec = graph.GraphSpec(spec.nav_inputs, spec.sensors, self.record_topics, spec.reads)
+        self._want_subs, self._want_pubs = graph.expected_peers(sc.nodes, self.kind, self.graph_spec)
         self._contract_pubs: dict[str, Publisher] = {}
         self._contract_subs: dict[str, Subscription] = {}
         self.ready = False
@@ -131,6 +142,8 @@ class ScenarioNode(Node):
             self.create_subscription(DiagnosticStatus, tp.PLANT_STATUS.name, self._on_plant_status,
                                      to_rclpy(tp.PLANT_STATUS.qos))
         self._ready_timer = self.create_timer(0.02, self._check_ready, clock=self.steady)
+        period = self.get_parameter('wait_report').value
+        self._report_timer = self.create_timer(period, self._report_waiting, clock=self.steady) if period > 0 else None
 
     def _sets(self) -> tuple[str, ...]:
         """The run's ``--set KEY=VALUE``: the set file's (``set_file``, as the launcher passes them
@@ -157,13 +170,26 @@ class ScenarioNode(Node):
         self._contract_subs[topic.name] = sub
         return sub
 
+    def unmatched(self) -> tuple[str, ...]:
+        """The endpoints matched to fewer peers than the graph predicts (``graph.unmatched``)."""
+        return graph.unmatched(
+            self._want_subs, {t: self._contract_pubs[t].get_subscription_count() for t in self._want_subs},
+            self._want_pubs, {t: self._contract_subs[t].get_publisher_count() for t in self._want_pubs})
+
     def matched(self) -> bool:
         """Whether every endpoint sees at least the peers the graph predicts."""
-        return all(
-            self._contract_pubs[t].get_subscription_count() >= n for t, n in self._want_subs.items()
-        ) and all(
-            self._contract_subs[t].get_publisher_count() >= n for t, n in self._want_pubs.items()
-        )
+        return not self.unmatched()
+
+    def waiting(self) -> tuple[str, ...]:
+        """What the node still waits for at start-up, one line each; none once it is ready."""
+        return () if self.ready else ('endpoints not matched yet: ' + '; '.join(self.unmatched()),)
+
+    def _report_waiting(self) -> None:
+        lines = self.waiting()
+        if not lines and self._report_timer is not None:
+            self._report_timer.cancel()
+        for line in lines:
+            self.get_logger().info(line)
 
     def _check_ready(self) -> None:
         if not self.ready:

@@ -6,7 +6,8 @@ t_k, then integrates one control period; if none arrives within ``step_timeout``
 seconds it holds the last command, counts and warns, and after ``stall_steps`` such steps in
 a row it stops the run as stalled (a node hung or gone: sim time would only creep). Realtime: a wall-clock timer steps
 at the control period with the latest command (zero-order hold). It starts only once every
-node it waits for has announced itself on /sim/ready and its own endpoints are matched.
+node it waits for has announced itself on /sim/ready and its own endpoints are matched; until
+then it logs every ``wait_report`` wall seconds what each of those nodes lacks.
 Non-finite commands are rejected and counted, never integrated; a state that diverges or a
 hull that broaches stops the plant with the reason.
 """
@@ -25,9 +26,9 @@ from auv_dynamics.errors import PlantHalt
 from auv_dynamics.world import OBSTACLES, World
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
+from auv_ros import graph, raw_inputs
 from auv_ros import messages as mm
-from auv_ros import raw_inputs
-from auv_ros.runtime import ScenarioNode, main_for
+from auv_ros.runtime import ScenarioNode, graph_view, main_for
 
 STATUS_EVERY = 20  # control steps between /sim/plant_status messages
 
@@ -75,6 +76,15 @@ class PlantNode(ScenarioNode):
 
     def on_ready(self) -> None:
         self._maybe_start()
+
+    def waiting(self) -> tuple[str, ...]:
+        """What each node not yet announced lacks (``graph.waiting_report``), then the plant's own
+        unmatched endpoints; none once it steps."""
+        if self.state != 'waiting':
+            return ()
+        nodes, spec = self.scenario.nodes, self.graph_spec
+        view = graph_view(self, graph.watched_topics(self._waiting_for, nodes, spec))
+        return (*graph.waiting_report(self._waiting_for, nodes, spec, view), *super().waiting())
 
     def _maybe_start(self) -> None:
         if self.state != 'waiting' or self._waiting_for or not self.ready:
