@@ -178,8 +178,15 @@ class JointSaturation:
 @dataclass(frozen=True)
 class LimiterStatus:
     """The limiter's counts (/control/limiter_status): commands rejected as non-finite, whether the
-    failsafe is on, and each joint's saturation fractions (keys ``<joint>.amplitude_fraction``)."""
+    failsafe is on, each joint's saturation fractions (keys ``<joint>.amplitude_fraction``), and
+    the faults of its input messages (``auv_pipeline.command_parts``; keys left off at 0): stamps
+    whose parts never all arrived, joints commanded twice for one stamp, commands for joints no
+    plane drives, and commands stamped at no plant step."""
 
     rejected: int
     failsafe: bool
     joints: tuple[JointSaturation, ...] = field(metadata=by_name())
+    incomplete: int = 0
+    duplicate: int = 0
+    undriven: int = 0
+    off_step: int = 0

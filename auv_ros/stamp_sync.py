@@ -1,10 +1,10 @@
 """Gather the inputs of one lockstep step: messages on several topics with the same stamp.
 
 A node whose computation needs several inputs of step k (the navigator: the sensors due at
-t_k; a controller: /nav/odom and /guidance/state; the limiter: each controller's joints)
-adds them as they arrive, in any order and from any process; ``add`` returns the complete
-set once the last one for that stamp is in. Older incomplete stamps are dropped (counted),
-so a lost message never blocks later steps.
+t_k; a controller: /nav/odom and /guidance/state) adds them as they arrive, in any order and
+from any process; ``add`` returns the complete set once the last one for that stamp is in (the
+limiter's parts: ``auv_pipeline.command_parts``, which counts their faults too). Older
+incomplete stamps are dropped (counted), so a lost message never blocks later steps.
 """
 
 from __future__ import annotations

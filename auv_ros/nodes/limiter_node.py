@@ -5,15 +5,16 @@ Open loop: every command names all joints and is answered at once. Closed loop: 
 per-plane controller names only its joints; the parts of one stamp are merged (joints no
 controller drives take the scenario's ``fixed`` values) and answered once all are in, so
 lockstep never stalls and the result does not depend on arrival order. A non-finite part is
-rejected, counted and replaced by the held output. Once /mission/status says aborted, the
-failsafe command (``safe``) replaces every command; it is sent at once, stamped with the
-latest /clock, and again on every /clock tick (the rate limits still apply: the actuators ramp
-to it). Saturation time per joint goes to /control/limiter_status.
+rejected, counted and replaced by the held output. The faults of the messages (a stamp whose
+parts never all arrive, a joint commanded twice for one stamp, a joint no plane drives, a stamp
+at no plant step: ``auv_pipeline.command_parts``) are warned of once each and counted. Once
+/mission/status says aborted, the failsafe command (``safe``) replaces every command; it is
+sent at once, stamped with the latest /clock, and again on every /clock tick (the rate limits
+still apply: the actuators ramp to it). Saturation time per joint and those counts go to /control/limiter_status.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -25,10 +26,10 @@ from auv_config.gnc import build_command
 from auv_msgs_py import parse as mp
 from auv_msgs_py import topics as tp
 from auv_msgs_py.types import JointSaturation, LimiterStatus
+from auv_pipeline.command_parts import CommandParts, nan_if_missing
 from auv_ros import messages as mm
 from auv_ros import raw_inputs
 from auv_ros.runtime import ScenarioNode, main_for
-from auv_ros.stamp_sync import StampSync
 
 STATUS_EVERY = 20
 
@@ -43,7 +44,11 @@ class LimiterNode(ScenarioNode):
         self.stage = build_command(self.scenario.gnc, self.scenario.context)
         self.limiter = self.stage.limiter
         self._driven = self.stage.driven
-        self._sync = StampSync(lambda _t: self._driven)
+        sc = self.scenario
+        step_ns = round(sc.timing.control_period * 1e9)
+        self._parts = CommandParts({} if sc.gnc is None else sc.gnc.driven, self.joint_names, step_ns,
+                                   round(sc.time_limit / sc.timing.control_period) * step_ns, self.get_logger().warning)
+        self._index = {name: i for i, name in enumerate(self.joint_names)}
         self._out = self.publisher(tp.ACTUATOR_COMMAND)
         self._status = self.publisher(tp.LIMITER_STATUS)
         self.subscription(tp.CONTROL_COMMAND, self._on_command, raw=True)
@@ -60,13 +65,10 @@ class LimiterNode(ScenarioNode):
         t_ns, names, arrays = raw_inputs.joint_state(raw)
         command = mp.command_from_fields(names, arrays, self.joint_names, self.joint_fields, self.limiter.output)
         if not self._driven:
-            self._answer(t_ns, command)
+            if self._parts.check(t_ns, names):
+                self._answer(t_ns, command)
             return
-        got = None
-        for name in names:
-            if name in self._driven:
-                i = self.joint_names.index(name)
-                got = self._sync.add(t_ns, name, command[i] if command is not None else math.nan)
+        got = self._parts.add(t_ns, names, nan_if_missing(command, self._index, names))
         if got is not None:
             self._answer(t_ns, self.stage.merge(got))
 
@@ -91,7 +93,9 @@ class LimiterNode(ScenarioNode):
     def _publish_status(self) -> None:
         joints = tuple(JointSaturation(name, st.amplitude_fraction, st.rate_fraction)
                        for name, st in zip(self.joint_names, self.limiter.stats, strict=True))
-        self._status.publish(mm.limiter_status(LimiterStatus(self.limiter.rejected, self.stage.failsafe, joints)))
+        c = self._parts.counts
+        self._status.publish(mm.limiter_status(LimiterStatus(
+            self.limiter.rejected, self.stage.failsafe, joints, c.incomplete, c.duplicate, c.undriven, c.off_step)))
 
     def close(self) -> None:
         self._publish_status()
