@@ -20,6 +20,7 @@ from typing import Any
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy._rclpy_pybind11 import InvalidHandle, RCLError
 from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
@@ -35,6 +36,7 @@ from rclpy.task import Future
 from std_msgs.msg import String
 
 from auv_config.errors import ConfigError
+from auv_config.fields import shown
 from auv_config.gnc import GncConfig
 from auv_config.overrides import read_set_file
 from auv_config.scenario import Scenario, load_scenario
@@ -46,8 +48,18 @@ from auv_ros.process import LauncherWatch, StopSignals
 from auv_ros.qos import to_rclpy
 
 STEADY = ClockType.STEADY_TIME
+#: wall seconds between a waiting node's reports of what it waits for (parameter ``wait_report``)
+WAIT_REPORT_S = 5.0
 #: environment variable naming the launcher process a node watches (set by ``auv_sim.launcher``)
 LAUNCHER_PID = 'AUV_SIM_LAUNCHER_PID'
+
+
+def graph_view(node: Node, topics: Sequence[str]) -> graph.GraphView:
+    """What ``node`` sees of the ROS graph: its nodes' names and who publishes and subscribes ``topics``."""
+    return graph.GraphView(
+        frozenset(node.get_node_names()),
+        {t: tuple(i.node_name for i in node.get_publishers_info_by_topic(t)) for t in topics},
+        {t: tuple(i.node_name for i in node.get_subscriptions_info_by_topic(t)) for t in topics})
 
 
 def ros_type(topic: Topic) -> type:
@@ -67,6 +79,25 @@ def graph_spec(scenario: Scenario) -> graph.GraphSpec:
     return graph.GraphSpec(gnc.nav_inputs if gnc is not None else (), sensors, reads=reads)
 
 
+def sets_parameter(value: object) -> tuple[str, ...]:
+    """The ``KEY=VALUE`` texts of the ``set`` parameter's value: a JSON list of strings in a string
+    (what the launcher passes), or a string array (``-p set:="['a=1','b=2']"``); no sets for an
+    empty array (``-p set:=[]``: ROS leaves the parameter unset) or an empty string. A ConfigError
+    for anything else."""
+    if value is None or value == '':
+        return ()
+    if isinstance(value, str):
+        try:
+            value = json.loads(value)
+        except (ValueError, RecursionError) as exc:
+            msg = f'parameter set: must be a string array or a JSON list of KEY=VALUE strings ({exc})'
+            raise ConfigError(msg) from exc
+    if not isinstance(value, list) or not all(isinstance(s, str) for s in value):
+        msg = f'parameter set: must be a string array or a JSON list of KEY=VALUE strings, got {shown(value)}'
+        raise ConfigError(msg)
+    return tuple(value)
+
+
 class ScenarioNode(Node):
     """A node of a scenario graph: loads the scenario and takes part in the barrier."""
 
@@ -79,9 +110,11 @@ class ScenarioNode(Node):
         self.declare_parameter('sea', '')
         self.declare_parameter('seed', -1)
         self.declare_parameter('mode', 'lockstep')
-        self.declare_parameter('set', '[]')        # in-process: JSON list of the run's --set KEY=VALUE
+        # in-process: the run's --set KEY=VALUE, a JSON list in a string or a string array
+        self.declare_parameter('set', '[]', ParameterDescriptor(dynamic_typing=True))
         self.declare_parameter('set_file', '')     # in a process of its own: the file with that list
         self.declare_parameter('record_topics', [t.name for t in tp.CONTRACT])
+        self.declare_parameter('wait_report', WAIT_REPORT_S)   # wall s between "waiting for" logs; 0: none
         sea = self.get_parameter('sea').value or None
         seed = self.get_parameter('seed').value
         self.scenario: Scenario = load_scenario(
@@ -96,8 +129,8 @@ class ScenarioNode(Node):
         self.joint_fields = sc.vehicle.joint_fields
         spec = graph_spec(sc)
         self.record_topics = graph.recordable(sc.nodes, self.get_parameter('record_topics').value, spec)
-        self._want_subs, self._want_pubs = graph.expected_peers(
-            sc.nodes, self.kind, graph.GraphSpec(spec.nav_inputs, spec.sensors, self.record_topics, spec.reads))
+        self.graph_spec = graph.GraphSpec(spec.nav_inputs, spec.sensors, self.record_topics, spec.reads)
+        self._want_subs, self._want_pubs = graph.expected_peers(sc.nodes, self.kind, self.graph_spec)
         self._contract_pubs: dict[str, Publisher] = {}
         self._contract_subs: dict[str, Subscription] = {}
         self.ready = False
@@ -109,12 +142,14 @@ class ScenarioNode(Node):
             self.create_subscription(DiagnosticStatus, tp.PLANT_STATUS.name, self._on_plant_status,
                                      to_rclpy(tp.PLANT_STATUS.qos))
         self._ready_timer = self.create_timer(0.02, self._check_ready, clock=self.steady)
+        period = self.get_parameter('wait_report').value
+        self._report_timer = self.create_timer(period, self._report_waiting, clock=self.steady) if period > 0 else None
 
     def _sets(self) -> tuple[str, ...]:
         """The run's ``--set KEY=VALUE``: the set file's (``set_file``, as the launcher passes them
         to node processes: a command line is bounded) or else the ``set`` parameter's."""
         path = self.get_parameter('set_file').value
-        return read_set_file(Path(path)) if path else tuple(json.loads(self.get_parameter('set').value))
+        return read_set_file(Path(path)) if path else sets_parameter(self.get_parameter('set').value)
 
     def require_gnc(self) -> GncConfig:
         """The scenario's closed-loop configuration; a ConfigError if it has none."""
@@ -135,13 +170,26 @@ class ScenarioNode(Node):
         self._contract_subs[topic.name] = sub
         return sub
 
+    def unmatched(self) -> tuple[str, ...]:
+        """The endpoints matched to fewer peers than the graph predicts (``graph.unmatched``)."""
+        return graph.unmatched(
+            self._want_subs, {t: self._contract_pubs[t].get_subscription_count() for t in self._want_subs},
+            self._want_pubs, {t: self._contract_subs[t].get_publisher_count() for t in self._want_pubs})
+
     def matched(self) -> bool:
         """Whether every endpoint sees at least the peers the graph predicts."""
-        return all(
-            self._contract_pubs[t].get_subscription_count() >= n for t, n in self._want_subs.items()
-        ) and all(
-            self._contract_subs[t].get_publisher_count() >= n for t, n in self._want_pubs.items()
-        )
+        return not self.unmatched()
+
+    def waiting(self) -> tuple[str, ...]:
+        """What the node still waits for at start-up, one line each; none once it is ready."""
+        return () if self.ready else ('endpoints not matched yet: ' + '; '.join(self.unmatched()),)
+
+    def _report_waiting(self) -> None:
+        lines = self.waiting()
+        if not lines and self._report_timer is not None:
+            self._report_timer.cancel()
+        for line in lines:
+            self.get_logger().info(line)
 
     def _check_ready(self) -> None:
         if not self.ready:
