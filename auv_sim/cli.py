@@ -191,6 +191,9 @@ def _summary_lines(result: RunResult, bag_state: str | None) -> list[str]:
         lines.append('saturation  : ' + ', '.join(
             f'{j.name} amp {j.amplitude_fraction:.1%} rate {j.rate_fraction:.1%}'
             for j in sorted(limiter.joints, key=lambda j: j.name)))
+    if limiter is not None and (limiter.incomplete or limiter.duplicate or limiter.undriven or limiter.off_step):
+        lines.append(f'commands    : {limiter.incomplete} incomplete stamps, {limiter.duplicate} duplicate, '
+                     f'{limiter.undriven} for undriven joints, {limiter.off_step} off-step (limiter)')
     if result.bag is not None and bag_state is not None:
         lines.append(f'bag         : {result.bag}' + {
             'ok': '',
