@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""A heading controller of one's own for the auv_gnc lockstep graph: rclpy and standard messages
+only, nothing of auv_gnc imported. Run it in place of the project's node with
+
+    auv-sim run gao2012_s_route --external heading_controller='python3 examples/pd_heading_controller.py'
+
+The law: a PD on the heading error to the guidance's desired heading (in cross-track mode, the
+path heading turned towards the path by atan(e / Δ), a line-of-sight term), on the NPS AUV II's
+rudder:  δ = k_p (ψ - ψ_cmd) + k_d r,  saturated to ±δ_max (Fossen 2011, Handbook of Marine Craft
+Hydrodynamics and Motion Control, §12.2: PID heading autopilots; the sign is the hull's: N_δr < 0).
+
+The protocol it follows, per step k of the plant:
+* in: /nav/odom (nav_msgs/Odometry, ENU/FLU, REP-103/105) and /guidance/state
+  (diagnostic_msgs/DiagnosticArray: status[0].message is the mode, its values carry
+  desired_heading_ned and cross_track_error), both stamped t_k;
+* out: exactly one /control/command (sensor_msgs/JointState) naming the heading plane's joint,
+  stamped t_k to the nanosecond (copied from the inputs), with position, velocity and effort filled;
+* readiness: its kind announced on /sim/ready (std_msgs/String) until the first step, and a
+  publisher on /control/heading/state (the recorder records it; this node has nothing to say there).
+QoS: reliable, volatile, depth 2000 on the step topics, depth 10 on /sim/ready.
+"""
+
+from __future__ import annotations
+
+import math
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+
+KIND = 'heading_controller'
+STEP = QoSProfile(depth=2000, reliability=ReliabilityPolicy.RELIABLE)
+READY = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def heading_ned(msg: Odometry) -> tuple[float, float]:
+    """(ψ, r) in NED/FRD from an ENU/FLU odometry: ψ = π/2 - yaw_ENU, r = -ω_z."""
+    q = msg.pose.pose.orientation
+    yaw_enu = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    return math.pi / 2.0 - yaw_enu, -msg.twist.twist.angular.z
+
+
+def wrap(angle: float) -> float:
+    """An angle in [-π, π)."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+class PdHeading(Node):
+    """The PD heading law above, answering each step once both its inputs are in."""
+
+    def __init__(self) -> None:
+        super().__init__(KIND)
+        self.kp = self.declare_parameter('kp', 1.0).value
+        self.kd = self.declare_parameter('kd', 2.0).value
+        self.lookahead = self.declare_parameter('lookahead', 10.0).value
+        self.delta_max = self.declare_parameter('delta_max', 0.5).value
+        self.joint = self.declare_parameter('joint', 'rudder').value
+        self.odom: dict[tuple[int, int], Odometry] = {}
+        self.guidance: dict[tuple[int, int], DiagnosticArray] = {}
+        self.command = self.create_publisher(JointState, '/control/command', STEP)
+        self.create_publisher(DiagnosticArray, '/control/heading/state', STEP)
+        self.ready = self.create_publisher(String, '/sim/ready', READY)
+        self.announce = self.create_timer(0.05, lambda: self.ready.publish(String(data=KIND)))
+        self.create_subscription(Odometry, '/nav/odom', self.on_odom, STEP)
+        self.create_subscription(DiagnosticArray, '/guidance/state', self.on_guidance, STEP)
+
+    def on_odom(self, msg: Odometry) -> None:
+        self.announce.cancel()   # the plant steps: the start-up barrier is over
+        self.odom[(msg.header.stamp.sec, msg.header.stamp.nanosec)] = msg
+        self.answer()
+
+    def on_guidance(self, msg: DiagnosticArray) -> None:
+        self.guidance[(msg.header.stamp.sec, msg.header.stamp.nanosec)] = msg
+        self.answer()
+
+    def answer(self) -> None:
+        for stamp in sorted(self.odom.keys() & self.guidance.keys()):
+            odom, guidance = self.odom.pop(stamp), self.guidance.pop(stamp)
+            status = guidance.status[0]
+            values = {kv.key: kv.value for kv in status.values}
+            psi, r = heading_ned(odom)
+            psi_cmd = float(values['desired_heading_ned'])
+            if status.message == 'cte':   # steer back to the path along a line of sight
+                psi_cmd -= math.atan2(float(values['cross_track_error']), self.lookahead)
+            delta = self.kp * wrap(psi - psi_cmd) + self.kd * r
+            delta = max(-self.delta_max, min(self.delta_max, delta))
+            out = JointState(name=[self.joint], position=[delta], velocity=[0.0], effort=[0.0])
+            out.header.stamp = odom.header.stamp   # the step's stamp, to the nanosecond
+            self.command.publish(out)
+            for pending in (self.odom, self.guidance):   # inputs of earlier steps will never complete
+                for older in [s for s in pending if s < stamp]:
+                    del pending[older]
+
+def main() -> None:
+    rclpy.init()
+    node = PdHeading()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()
