@@ -189,7 +189,10 @@ def _variants(f: Fields, cross: bool) -> tuple[Variant, ...]:
     for name in raw:
         out.append(Variant(name))
         if cross:
-            out += cross_variants(name)
+            try:
+                out += cross_variants(name)
+            except ConfigError as exc:   # the scenario itself does not load: its own words, under the spec's
+                raise f.error('scenarios', f'{shown(name)}: {exc}') from exc
     return tuple(out)
 
 

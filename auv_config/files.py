@@ -185,15 +185,23 @@ def parse_yaml(text: str, where: str) -> Any:
         raise ConfigError(f'{where}: {_one_line(exc)}') from exc
 
 
-def read_yaml(path: Path, what: str) -> Any:
-    """The YAML document at ``path``; ``what`` names it in errors."""
+def read_bounded(path: Path, limit: int, what: str) -> bytes:
+    """The bytes of ``path``, at most ``limit`` of them; a ConfigError naming ``what`` if the file
+    cannot be read or is larger (read no further than that)."""
     try:
         with path.open('rb') as stream:
-            data = stream.read(MAX_BYTES + 1)
+            data = stream.read(limit + 1)
     except OSError as exc:
         raise ConfigError(f'{what}: cannot read {path}: {exc.strerror or exc}') from exc
-    if len(data) > MAX_BYTES:
-        raise ConfigError(f'{what}: {path} is larger than {MAX_BYTES // (1024 * 1024)} MB')
+    if len(data) > limit:
+        size = f'{limit // 2**20} MB' if limit % 2**20 == 0 else f'{limit} bytes'
+        raise ConfigError(f'{what}: {path} is larger than {size}')
+    return data
+
+
+def read_yaml(path: Path, what: str) -> Any:
+    """The YAML document at ``path``; ``what`` names it in errors."""
+    data = read_bounded(path, MAX_BYTES, what)
     try:
         text = data.decode('utf-8')
     except UnicodeDecodeError as exc:

@@ -24,7 +24,7 @@ from typing import Any
 
 from auv_config.errors import ConfigError
 from auv_config.fields import shown
-from auv_config.files import parse_yaml
+from auv_config.files import parse_yaml, read_bounded
 
 #: the keys of a scenario's top level (all it may have), and of its command source, that a path may start with
 TOP_KEYS = ('name', 'description', 'vehicle', 'sea', 'seed', 'time_limit', 'timing', 'initial', 'sensors',
@@ -106,13 +106,7 @@ def write_set_file(path: Path, sets: Sequence[str]) -> None:
 def read_set_file(path: Path) -> tuple[str, ...]:
     """The ``KEY=VALUE`` texts of the set file at ``path`` (``write_set_file``); a ConfigError if
     it cannot be read, is larger than ``MAX_FILE_BYTES`` or is not a JSON list of strings."""
-    try:
-        with path.open('rb') as stream:
-            data = stream.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise ConfigError(f'set_file: cannot read {path}: {exc.strerror or exc}') from exc
-    if len(data) > MAX_FILE_BYTES:
-        raise ConfigError(f'set_file {path}: must be at most {MAX_FILE_BYTES} bytes')
+    data = read_bounded(path, MAX_FILE_BYTES, 'set_file')
     try:
         sets = json.loads(data)
     except (ValueError, RecursionError) as exc:

@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import copy
 import math
-from collections.abc import Iterator
 from typing import Any
 
 import pytest
 import yaml
+from document_paths import nested, walk
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from repo_paths import CONFIG
@@ -29,30 +29,13 @@ pytestmark = pytest.mark.slow
 SPECS = {p.stem: yaml.safe_load(p.read_text()) for p in sorted((CONFIG / 'campaigns').glob('*.yaml'))}
 
 
-def _nested(depth: int) -> Any:
-    value: Any = 0
-    for _ in range(depth):
-        value = [value]
-    return value
-
-
 LEAVES = st.one_of(
     st.sampled_from((math.nan, math.inf, -math.inf, 10**400, 1e300, -1, 0, 0.5, 2**32, 4294967295, 999999)),
     st.floats(), st.integers(), st.text(max_size=10), st.booleans(), st.none(),
     st.sampled_from(([], {}, '', 'calm', 'turning_circle', 'cte_rms', 'heading.lam', '../x')),
 )
 VALUES = st.one_of(LEAVES, st.lists(LEAVES, max_size=4), st.dictionaries(st.text(max_size=6), LEAVES, max_size=3),
-                   st.integers(2, 60).map(_nested))
-
-
-def _paths(node: Any, path: tuple[Any, ...] = ()) -> Iterator[tuple[Any, ...]]:
-    yield path
-    if isinstance(node, dict):
-        for key, value in node.items():
-            yield from _paths(value, (*path, key))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            yield from _paths(value, (*path, i))
+                   st.integers(2, 60).map(nested))
 
 
 @st.composite
@@ -60,7 +43,7 @@ def mangled(draw: st.DrawFn) -> tuple[str, Any]:
     name = draw(st.sampled_from(sorted(SPECS)))
     doc = copy.deepcopy(SPECS[name])
     for _ in range(draw(st.integers(1, 3))):
-        paths = [p for p in _paths(doc) if p]
+        paths = [p for p in walk(doc) if p]
         if not paths:
             break
         path = draw(st.sampled_from(paths))

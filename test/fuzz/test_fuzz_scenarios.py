@@ -18,7 +18,6 @@ import math
 import os
 import re
 import tempfile
-from collections.abc import Iterator
 from contextlib import redirect_stderr, redirect_stdout
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,6 +26,7 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
+from document_paths import Path_, nested, walk
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from repo_paths import CONFIG
@@ -49,7 +49,6 @@ VEHICLE_REF, SEA_REF = '@VEHICLE@', '@SEA@'
 REFUSED = re.compile(r'auv-sim: (scenario|vehicle|sea)\b[^\n]*?: [^\n]+\n')
 VALID = re.compile(r'[^\n]+: valid \([^\n]+\)\n')
 
-Path_ = tuple[Any, ...]
 Change = tuple[str, Path_, str]
 
 # --- values a leaf or subtree is replaced with -------------------------------------------------
@@ -58,14 +57,6 @@ HUGE = 10**400
 NUMBERS = (math.nan, math.inf, -math.inf, HUGE, -HUGE, 1e308, -1e308, 1e300, 5e-324, -5e-324, 1e-300, 0, 0.0,
            -1, -0.5, 2**63, 2**64 + 1)
 FACTORS = (-1.0, 0.0, 1e-12, 1e-6, 1e-3, 0.5, 0.99, 1.01, 2.0, 10.0, 1e3, 1e6, 1e12)
-
-
-def nested(depth: int) -> list[Any]:
-    """``[[...[0]...]]``, ``depth`` lists deep."""
-    value: Any = 0
-    for _ in range(depth):
-        value = [value]
-    return value
 
 
 LEAVES = st.one_of(
@@ -85,17 +76,6 @@ VALUES = st.one_of(
 )
 
 # --- documents and their mutation --------------------------------------------------------------
-
-
-def walk(node: Any, path: Path_ = ()) -> Iterator[Path_]:
-    """Every path into ``node`` (the root's is ``()``), parents before children."""
-    yield path
-    if isinstance(node, dict):
-        for key, value in node.items():
-            yield from walk(value, (*path, key))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            yield from walk(value, (*path, i))
 
 
 def at(doc: Any, path: Path_) -> Any:

@@ -21,6 +21,7 @@ from typing import Any
 import pyarrow.parquet as pq
 import pytest
 import yaml
+from launch_helpers import cmdline, wait_until
 
 from auv_campaign import engine, results
 from auv_campaign.engine import run_campaign
@@ -68,14 +69,6 @@ def _alive(pid: int) -> bool:
         return False
 
 
-def _spin(predicate: Callable[[], bool], timeout: float, what: str) -> None:
-    end = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > end:
-            raise AssertionError(f'{what} within {timeout} s')
-        time.sleep(0.05)
-
-
 def _durable_ids(out: Path) -> list[str]:
     """The run ids --out holds (results and parts), every file read whole."""
     files = ([out / RESULTS] if (out / RESULTS).exists() else []) + sorted((out / PARTS).glob('part-*.parquet'))
@@ -105,12 +98,12 @@ def test_kill_9_at_random_points_keeps_every_finished_row(tmp_path: Path) -> Non
         if trial % 2:   # while it starts (or flies, if it starts fast) ...
             time.sleep(rng.uniform(0.3, 6.0))        # the fault's moment, not a synchronisation
         else:           # ... or once it flies: after a row of its own, at a random point of the next runs
-            _spin(lambda k=kept: _rows_while_it_runs(out) > k, 120.0, 'a row')
+            wait_until(lambda k=kept: _rows_while_it_runs(out) > k, 120.0, 'a row')
             time.sleep(rng.uniform(0.0, 1.5))
         below = _descendants(proc.pid)
         proc.kill()
         proc.wait()
-        _spin(lambda b=below: not any(_alive(p) for p in b), 10.0, 'the workers end with their campaign')
+        wait_until(lambda b=below: not any(_alive(p) for p in b), 10.0, 'the workers end with their campaign')
         ids = set(_durable_ids(out))                 # every file whole
         assert len(ids) >= kept                      # no row once on disk is lost
         kept = len(ids)
@@ -129,12 +122,12 @@ def test_workers_killed_at_random_points(tmp_path: Path) -> None:
     spec = _spec(tmp_path, 600, duration=20.0)
     out = tmp_path / 'out'
     proc = _campaign(spec, out, '--workers', '2')
-    _spin(lambda: _rows_while_it_runs(out) > 0, 120.0, 'a first row')   # the cluster is up
+    wait_until(lambda: _rows_while_it_runs(out) > 0, 120.0, 'a first row')   # the cluster is up
     rng = random.Random(11)
     kills = 0
     while kills < TRIALS and proc.poll() is None:
         time.sleep(rng.uniform(0.3, 2.5))            # the fault's moment
-        workers = [p for p in _descendants(proc.pid) if 'spawn_main' in _cmdline(p)]
+        workers = [p for p in _descendants(proc.pid) if 'spawn_main' in cmdline(p)]
         if workers:
             os.kill(rng.choice(workers), signal.SIGKILL)
             kills += 1
@@ -147,13 +140,6 @@ def test_workers_killed_at_random_points(tmp_path: Path) -> None:
     assert all('KilledWorker' in r['reason'] for r in rows if r['outcome'] == 'failed')
     report = (out / 'campaign.md').read_text()
     assert report.splitlines()[2].startswith('600 runs: ')
-
-
-def _cmdline(pid: int) -> str:
-    try:
-        return Path(f'/proc/{pid}/cmdline').read_bytes().decode(errors='replace')
-    except OSError:
-        return ''
 
 
 def _cluster(workers: int) -> Any:
@@ -197,7 +183,7 @@ def test_a_signal_stops_the_campaign_with_its_rows(tmp_path: Path, sig: int) -> 
     spec = _spec(tmp_path, 300)
     out = tmp_path / 'out'
     proc = _campaign(spec, out, '--workers', '1')
-    _spin(lambda: (out / PARTS).is_dir() and any((out / PARTS).glob('part-*')), 120.0, 'a first row')
+    wait_until(lambda: (out / PARTS).is_dir() and any((out / PARTS).glob('part-*')), 120.0, 'a first row')
     below = _descendants(proc.pid)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
@@ -206,7 +192,7 @@ def test_a_signal_stops_the_campaign_with_its_rows(tmp_path: Path, sig: int) -> 
     assert err.splitlines()[-1] == (f'auv-sim: campaign stopped by {name}; its finished runs are kept in {out}: '
                                     'start it again to resume')
     assert len(_final_ids(out)) >= 1
-    _spin(lambda: not any(_alive(p) for p in below), 10.0, 'the workers end')
+    wait_until(lambda: not any(_alive(p) for p in below), 10.0, 'the workers end')
 
 
 def test_a_cluster_without_workers_ends_the_campaign(tmp_path: Path) -> None:

@@ -114,7 +114,6 @@ def test_a_set_file_gives_back_the_sets_written(tmp_path: Path) -> None:
                       'position 2: truncated data)'),
     (b'[' * 200_000, 'must be a JSON list of KEY=VALUE strings (maximum recursion depth exceeded while decoding '
                      'a JSON array from a unicode string)'),
-    (b' ' * (MAX_FILE_BYTES + 1), 'must be at most 1835008 bytes'),
 ])
 def test_a_bad_set_file_is_refused_in_one_line(tmp_path: Path, content: bytes, message: str) -> None:
     path = tmp_path / 'sets.json'
@@ -122,6 +121,14 @@ def test_a_bad_set_file_is_refused_in_one_line(tmp_path: Path, content: bytes, m
     with pytest.raises(ConfigError) as info:
         read_set_file(path)
     assert str(info.value) == f'set_file {path}: {message}'
+
+
+def test_a_set_file_too_large_is_one_line(tmp_path: Path) -> None:
+    path = tmp_path / 'sets.json'
+    path.write_bytes(b' ' * (MAX_FILE_BYTES + 1))
+    with pytest.raises(ConfigError) as info:
+        read_set_file(path)
+    assert str(info.value) == f'set_file: {path} is larger than 1835008 bytes'
 
 
 def test_a_missing_set_file_is_one_line(tmp_path: Path) -> None:
