@@ -8,6 +8,13 @@ for the scenario's node set, then announces itself on /sim/ready; the plant star
 only when all expected nodes have announced themselves and its own endpoints are matched. A
 normal lockstep run therefore loses no message and times out on no step.
 
+A node of the user's own (``external``) need not announce itself: its peers wait for the
+endpoints of its kind that the lockstep chain needs (``required``), not for the ones the table
+marks optional (diagnostics out, advisory in), and the plant starts a settle time after the rest
+is up (``EXTERNAL_SETTLE_S``) unless it announces itself too. The plant refuses to start a graph
+with more publishers on a topic than its kinds have (``excess_publishers``): a kind started twice,
+the project's node beside the user's.
+
 A node that waits says why every few seconds: which of its endpoints lack peers (``unmatched``)
 and, the plant, what each node it waits for lacks as the ROS graph shows it (``waiting_report``).
 """
@@ -40,6 +47,14 @@ class GraphSpec:
     #: node kind → the topics its law reads, where they differ from the table's (a controller
     #: that reads the obstacle sensor)
     reads: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    #: the kinds that are the user's own processes (``Scenario.external``)
+    external: frozenset[str] = frozenset()
+
+
+#: wall seconds the plant waits, once the rest is up, for the nodes of the user's own that have
+#: not announced themselves: their peers see their endpoints, but their own side of the match
+#: may lag (a first command lost to a writer not yet matched)
+EXTERNAL_SETTLE_S = 0.5
 
 
 _SENSOR_TOPICS = {**{name: tp.INPUT_TOPICS[name].name for name in ('imu', 'dvl', 'depth', 'usbl', 'gps')},
@@ -59,6 +74,17 @@ def endpoints(kind: str, spec: GraphSpec) -> Endpoints:
     return Endpoints(table.publishes, spec.reads.get(kind, table.subscribes))
 
 
+def required(kind: str, spec: GraphSpec) -> Endpoints:
+    """The endpoints of ``kind`` its peers wait for: all of them for the project's node, those
+    outside the table's ``optional`` for a node of the user's own."""
+    ends = endpoints(kind, spec)
+    if kind not in spec.external:
+        return ends
+    optional = KINDS[kind].optional
+    return Endpoints(tuple(t for t in ends.publishes if t not in optional),
+                     tuple(t for t in ends.subscribes if t not in optional))
+
+
 def recordable(nodes: Iterable[str], wanted: Sequence[str], spec: GraphSpec) -> tuple[str, ...]:
     """The topics of ``wanted`` that some node of the graph publishes."""
     published = {t for n in nodes if n != RECORDER for t in endpoints(n, spec).publishes}
@@ -67,7 +93,7 @@ def recordable(nodes: Iterable[str], wanted: Sequence[str], spec: GraphSpec) -> 
 
 def expected_peers(nodes: Sequence[str], me: str, spec: GraphSpec) -> tuple[dict[str, int], dict[str, int]]:
     """(subscribers per published topic, publishers per subscribed topic) ``me`` should see."""
-    others = [endpoints(n, spec) for n in nodes if n != me]
+    others = [required(n, spec) for n in nodes if n != me]
     mine = endpoints(me, spec)
     subs = {t: sum(t in o.subscribes for o in others) for t in mine.publishes}
     pubs = {t: sum(t in o.publishes for o in others) for t in mine.subscribes}
@@ -118,7 +144,7 @@ def lacking(kind: str, nodes: Sequence[str], spec: GraphSpec, view: GraphView) -
     to /c``); or the peers its endpoints lack (``no publisher on /c; 1 of 2 subscribers on /a``);
     or else ``NOT_ANNOUNCED``. A name that is no node kind of the scenario's ``nodes`` (the
     launcher's monitor, a user's node) has no endpoints to check."""
-    mine = endpoints(kind, spec) if kind in nodes else Endpoints((), ())
+    mine = required(kind, spec) if kind in nodes else Endpoints((), ())
     if kind not in view.nodes:
         should = _listed('publish', mine.publishes) + _listed('subscribe', mine.subscribes)
         return f'no node {kind!r} in the graph' + (f' (it should {" and ".join(should)})' if should else '')
@@ -136,7 +162,7 @@ def lacking(kind: str, nodes: Sequence[str], spec: GraphSpec, view: GraphView) -
 
 def watched_topics(waiting_for: Iterable[str], nodes: Sequence[str], spec: GraphSpec) -> tuple[str, ...]:
     """The topics ``lacking`` looks at for the nodes of ``waiting_for``: their kinds' endpoints."""
-    ends = [endpoints(k, spec) for k in waiting_for if k in nodes]
+    ends = [required(k, spec) for k in waiting_for if k in nodes]
     return tuple(dict.fromkeys(t for e in ends for t in (*e.publishes, *e.subscribes)))
 
 
@@ -145,3 +171,21 @@ def waiting_report(waiting_for: Iterable[str], nodes: Sequence[str], spec: Graph
     """One line per node the plant still waits for (``waiting_for``, in name order):
     ``waiting for <name>: <what it lacks>`` (``lacking``)."""
     return tuple(f'waiting for {k}: {lacking(k, nodes, spec, view)}' for k in sorted(waiting_for))
+
+
+def excess_publishers(nodes: Sequence[str], spec: GraphSpec, view: GraphView) -> tuple[str, ...]:
+    """One line per topic with more publishers in ``view`` than the kinds of ``nodes`` have
+    (each counted with every topic of its kind, optional ones included): ``/control/command:
+    4 publishers (depth_controller, heading_controller, heading_controller, speed_controller),
+    the graph has 3``. None for a graph whose every kind runs once."""
+    lines = []
+    for topic, names in view.publishers.items():
+        have = sum(topic in endpoints(n, spec).publishes for n in nodes if n != RECORDER)
+        if len(names) > have:
+            lines.append(f'{topic}: {len(names)} publishers ({", ".join(sorted(names))}), the graph has {have}')
+    return tuple(lines)
+
+
+def published_topics(nodes: Iterable[str], spec: GraphSpec) -> tuple[str, ...]:
+    """Every topic some kind of ``nodes`` publishes: those ``excess_publishers`` looks at."""
+    return tuple(dict.fromkeys(t for n in nodes if n != RECORDER for t in endpoints(n, spec).publishes))

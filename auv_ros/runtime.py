@@ -15,6 +15,7 @@ import os
 import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -76,7 +77,8 @@ def graph_spec(scenario: Scenario) -> graph.GraphSpec:
     reads = {} if gnc is None else {
         f'{plane}_controller': tuple(tp.READ_TOPICS[k].name for k in inputs if k in tp.READ_TOPICS)
         for plane, inputs in gnc.controller_inputs.items()}
-    return graph.GraphSpec(gnc.nav_inputs if gnc is not None else (), sensors, reads=reads)
+    return graph.GraphSpec(gnc.nav_inputs if gnc is not None else (), sensors, reads=reads,
+                           external=frozenset(scenario.external))
 
 
 def sets_parameter(value: object) -> tuple[str, ...]:
@@ -129,7 +131,7 @@ class ScenarioNode(Node):
         self.joint_fields = sc.vehicle.joint_fields
         spec = graph_spec(sc)
         self.record_topics = graph.recordable(sc.nodes, self.get_parameter('record_topics').value, spec)
-        self.graph_spec = graph.GraphSpec(spec.nav_inputs, spec.sensors, self.record_topics, spec.reads)
+        self.graph_spec = replace(spec, record_topics=self.record_topics)
         self._want_subs, self._want_pubs = graph.expected_peers(sc.nodes, self.kind, self.graph_spec)
         self._contract_pubs: dict[str, Publisher] = {}
         self._contract_subs: dict[str, Subscription] = {}

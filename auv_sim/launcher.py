@@ -155,8 +155,8 @@ def node_parameters(kind: str, opts: RunOptions, scenario: Scenario) -> dict[str
         params['set_file'] = str(set_file(opts.bag))
     if kind == RECORDER:
         params['bag'] = str(opts.bag)
-    if kind == 'plant':   # every other node, and the launcher's monitor
-        params['wait_for'] = [*(n for n in scenario.nodes if n != kind), MONITOR]
+    if kind == 'plant':   # every other node of the project's, and the launcher's monitor
+        params['wait_for'] = [*(n for n in scenario.nodes if n != kind and n not in scenario.external), MONITOR]
     return params
 
 

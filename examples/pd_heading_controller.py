@@ -15,8 +15,10 @@ The protocol it follows, per step k of the plant:
   desired_heading_ned and cross_track_error), both stamped t_k;
 * out: exactly one /control/command (sensor_msgs/JointState) naming the heading plane's joint,
   stamped t_k to the nanosecond (copied from the inputs), with position, velocity and effort filled;
-* readiness: its kind announced on /sim/ready (std_msgs/String) until the first step, and a
-  publisher on /control/heading/state (the recorder records it; this node has nothing to say there).
+* readiness: nothing beyond its endpoints (the plant starts once its peers see them, and a settle
+  time later); announcing its kind on /sim/ready (std_msgs/String) until the first step, as it
+  does unless told ``-p announce:=false``, lets the plant start at once. Its diagnostics topic,
+  /control/heading/state, is optional: this node has nothing to say there.
 QoS: reliable, volatile, depth 2000 on the step topics, depth 10 on /sim/ready.
 """
 
@@ -62,9 +64,10 @@ class PdHeading(Node):
         self.odom: dict[tuple[int, int], Odometry] = {}
         self.guidance: dict[tuple[int, int], DiagnosticArray] = {}
         self.command = self.create_publisher(JointState, '/control/command', STEP)
-        self.create_publisher(DiagnosticArray, '/control/heading/state', STEP)
         self.ready = self.create_publisher(String, '/sim/ready', READY)
         self.announce = self.create_timer(0.05, lambda: self.ready.publish(String(data=KIND)))
+        if not self.declare_parameter('announce', True).value:
+            self.announce.cancel()
         self.create_subscription(Odometry, '/nav/odom', self.on_odom, STEP)
         self.create_subscription(DiagnosticArray, '/guidance/state', self.on_guidance, STEP)
 

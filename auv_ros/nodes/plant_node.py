@@ -6,8 +6,11 @@ t_k, then integrates one control period; if none arrives within ``step_timeout``
 seconds it holds the last command, counts and warns, and after ``stall_steps`` such steps in
 a row it stops the run as stalled (a node hung or gone: sim time would only creep). Realtime: a wall-clock timer steps
 at the control period with the latest command (zero-order hold). It starts only once every
-node it waits for has announced itself on /sim/ready and its own endpoints are matched; until
-then it logs every ``wait_report`` wall seconds what each of those nodes lacks.
+node it waits for has announced itself on /sim/ready and its own endpoints are matched (and,
+for a node of the user's own that does not announce itself, a settle time later:
+``graph.EXTERNAL_SETTLE_S``); until then it logs every ``wait_report`` wall seconds what each of
+those nodes lacks. It refuses to start a graph with more publishers on a topic than its kinds
+have (``graph.excess_publishers``: a kind started twice).
 Non-finite commands are rejected and counted, never integrated; a state that diverges or a
 hull that broaches stops the plant with the reason.
 """
@@ -19,6 +22,7 @@ from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.context import Context
+from rclpy.timer import Timer
 from std_msgs.msg import String
 
 from auv_config.world import world_config
@@ -40,9 +44,13 @@ class PlantNode(ScenarioNode):
 
     def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
         super().__init__(context, overrides)
-        self.declare_parameter('wait_for', [n for n in self.scenario.nodes if n != 'plant'] or [''])
-        self._waiting_for = {n for n in self.get_parameter('wait_for').value if n}
         sc = self.scenario
+        own = [n for n in sc.nodes if n != 'plant' and n not in sc.external]
+        self.declare_parameter('wait_for', own or [''])
+        self._waiting_for = {n for n in self.get_parameter('wait_for').value if n}
+        self._unannounced = set(sc.external)   # nodes of the user's own: announcing is theirs to choose
+        self._settle: Timer | None = None
+        self._settled = False
         self.world = World(world_config(sc))
         self._command = list(sc.initial.actuators or (0.0,) * len(self.joint_names))
         self._var = {s.kind: s.variances() for s in sc.sensors}
@@ -72,6 +80,7 @@ class PlantNode(ScenarioNode):
     # --- start-up -------------------------------------------------------------------------
     def _on_ready_msg(self, msg: String) -> None:
         self._waiting_for.discard(msg.data)
+        self._unannounced.discard(msg.data)
         self._maybe_start()
 
     def on_ready(self) -> None:
@@ -86,8 +95,29 @@ class PlantNode(ScenarioNode):
         view = graph_view(self, graph.watched_topics(self._waiting_for, nodes, spec))
         return (*graph.waiting_report(self._waiting_for, nodes, spec, view), *super().waiting())
 
+    def _settled_now(self) -> bool:
+        """Whether the nodes of the user's own that have not announced themselves have had their
+        settle time since the rest was up (its timer started on the first call)."""
+        if not self._unannounced or self._settled:
+            return True
+        if self._settle is None:
+            self._settle = self.create_timer(graph.EXTERNAL_SETTLE_S, self._on_settled, clock=self.steady)
+        return False
+
+    def _on_settled(self) -> None:
+        if self._settle is not None:
+            self._settle.cancel()
+        self._settled = True
+        self._maybe_start()
+
     def _maybe_start(self) -> None:
-        if self.state != 'waiting' or self._waiting_for or not self.ready:
+        if self.state != 'waiting' or self._waiting_for or not self.ready or not self._settled_now():
+            return
+        nodes, spec = self.scenario.nodes, self.graph_spec
+        excess = graph.excess_publishers(nodes, spec, graph_view(self, graph.published_topics(nodes, spec)))
+        if excess:
+            self._stop(f'refused to start, a node kind started twice? {"; ".join(excess)} (a node of your own '
+                       'takes the place of the project\'s with external: KIND, or --external KIND)', 'refused')
             return
         self.state = 'running'
         self._started_ns = self.steady.now().nanoseconds

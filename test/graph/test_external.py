@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 import yaml
 from launch_helpers import bag_truth
+from repo_paths import ROOT
 
 from auv_analysis.report import analyze_bag, compare_bags
 
@@ -23,7 +24,9 @@ pytestmark = pytest.mark.graph
 #: the project's own heading controller, started as if it were someone else's process
 OWN_HEADING = f'{sys.executable} -c "import sys; from auv_ros.nodes.controller_node import heading_main; ' \
               'sys.exit(heading_main())"'
+OWN_NAVIGATOR = f'{sys.executable} -c "import sys; from auv_ros.nodes.navigator_node import main; sys.exit(main())"'
 CLI = [sys.executable, '-m', 'auv_sim.cli', 'run', 'gao2012_s_route', '--set', 'duration=6', '--quiet']
+EXAMPLES = ROOT / 'examples'
 
 
 def _run(bag: Path, *extra: str) -> subprocess.CompletedProcess[str]:
@@ -51,19 +54,26 @@ def test_an_external_node_flies_the_run_its_builtin_would(tmp_path: Path) -> Non
     assert rows == ['| gao2012_s_route (calm, seed 1)', '| gao2012_s_route [own heading_controller] (calm, seed 1)']
 
 
-def test_a_node_started_by_hand_is_told_how_to_join(tmp_path: Path) -> None:
-    run = subprocess.Popen([*CLI, '--bag', str(tmp_path / 'b'), '--external', 'heading_controller'],
-                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+def _join_line(run: subprocess.Popen[str]) -> tuple[dict[str, str], str]:
+    """What a launcher waiting for a node started by hand says to start it with: (the environment,
+    the parameters after ``<your command>``)."""
     assert run.stdout is not None
     lines = []
     for line in run.stdout:
         lines.append(line)
         if line.startswith('  ROS_DOMAIN_ID='):
             break
-    assert lines[-2].startswith('waiting for : your heading_controller node, within 60 s; start it in the run\'s '
+    kind = run.args[run.args.index('--external') + 1]
+    assert lines[-2].startswith(f'waiting for : your {kind} node, within 60 s; start it in the run\'s '
                                 'domain, e.g.'), lines
     env_part, _, params = lines[-1].strip().partition(' <your command> ')
-    env = dict(os.environ, **dict(kv.split('=', 1) for kv in env_part.split()))
+    return dict(os.environ, **dict(kv.split('=', 1) for kv in env_part.split())), params
+
+
+def test_a_node_started_by_hand_is_told_how_to_join(tmp_path: Path) -> None:
+    run = subprocess.Popen([*CLI, '--bag', str(tmp_path / 'b'), '--external', 'heading_controller'],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    env, params = _join_line(run)
     node = subprocess.Popen([*shlex.split(OWN_HEADING), *shlex.split(params)], env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     try:
@@ -89,3 +99,45 @@ def test_what_cannot_run_is_refused_before_it_starts(tmp_path: Path, extra: list
                          capture_output=True, text=True, timeout=120, check=False)
     assert out.returncode == 2 and out.stderr == message
     assert not bag.exists()
+
+
+def test_a_node_of_ones_own_needs_no_announcement_nor_diagnostics(tmp_path: Path) -> None:
+    """The example heading node with no announcement on /sim/ready and no /control/heading/state:
+    the plant starts a settle time after its peers see it, and the run is the announced one's."""
+    example = f'{sys.executable} {EXAMPLES / "pd_heading_controller.py"}'
+    runs = {name: _run(tmp_path / name, '--external', f'heading_controller={example}{extra}')
+            for name, extra in (('announced', ''), ('silent', ' --ros-args -p announce:=false'))}
+    for run in runs.values():
+        assert run.returncode == 1 and 'mission aborted: duration 6 s spent' in run.stdout, run.stdout + run.stderr
+    a, b = bag_truth(tmp_path / 'announced'), bag_truth(tmp_path / 'silent')
+    assert len(a) == len(b) == 121 and np.array_equal(a, b)
+    meta = yaml.safe_load((tmp_path / 'silent' / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    counts = {t['topic_metadata']['name']: t['message_count'] for t in meta['topics_with_message_count']}
+    assert counts['/control/command'] >= 121 and counts.get('/control/heading/state', 0) == 0
+    assert counts['/truth/odom'] == 121
+
+
+def test_the_projects_node_beside_ones_own_of_its_kind_is_refused(tmp_path: Path) -> None:
+    """A heading controller started by hand beside the project's (no --external heading_controller):
+    two publishers on /control/command where the graph has one; the plant refuses to start."""
+    run = subprocess.Popen([*CLI, '--bag', str(tmp_path / 'b'), '--external', 'navigator'],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    env, params = _join_line(run)
+    extra = subprocess.Popen([*shlex.split(OWN_HEADING), *shlex.split(params), '-p', 'wait_report:=0.1'], env=env,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    navigator = None
+    try:
+        assert extra.stderr is not None and 'endpoints not matched yet' in extra.stderr.readline()  # it is up
+        navigator = subprocess.Popen([*shlex.split(OWN_NAVIGATOR), *shlex.split(params)], env=env,
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        rest, _ = run.communicate(timeout=300)
+    finally:
+        for proc in (extra, navigator):
+            if proc is not None:
+                proc.terminate()
+                proc.wait(timeout=30)
+    assert run.returncode == 1, rest
+    assert ('result      : FAILED (plant stopped: refused to start, a node kind started twice? /control/command: '
+            '3 publishers (depth_controller, heading_controller, heading_controller), the graph has 2; '
+            '/control/heading/state: 2 publishers (heading_controller, heading_controller), the graph has 1 (a node '
+            "of your own takes the place of the project's with external: KIND, or --external KIND))\n") in rest, rest

@@ -73,3 +73,32 @@ def test_names_that_are_no_node_kind_of_the_scenario_have_no_endpoints_to_check(
 def test_the_topics_to_look_at_are_the_waited_for_kinds_endpoints_once_each() -> None:
     assert g.watched_topics(['heading_controller', 'my_node', 'guidance'], NODES, SPEC) == (
         *HEADING_ENDPOINTS, '/guidance/reference', '/guidance/leg')
+
+
+EXTERNAL_HEADING = g.GraphSpec(record_topics=('/control/command', '/control/heading/state'),
+                               external=frozenset({'heading_controller'}))
+
+
+def test_peers_of_a_node_of_ones_own_wait_only_for_its_chain_endpoints() -> None:
+    assert g.required('heading_controller', EXTERNAL_HEADING) == g.Endpoints(
+        ('/control/command',), ('/nav/odom', '/guidance/state'))
+    assert g.required('heading_controller', SPEC) == g.endpoints('heading_controller', SPEC)
+    nodes = (*NODES, 'recorder')
+    _, recorder_pubs = g.expected_peers(nodes, 'recorder', EXTERNAL_HEADING)
+    assert recorder_pubs == {'/control/command': 1, '/control/heading/state': 0}
+    _, limiter_pubs = g.expected_peers(nodes, 'limiter', EXTERNAL_HEADING)
+    assert limiter_pubs['/control/command'] == 1
+    # the recorder still takes the diagnostics topic, should the node publish it
+    assert g.recordable(nodes, ('/control/heading/state',), EXTERNAL_HEADING) == ('/control/heading/state',)
+
+
+def test_a_kind_started_twice_is_seen_as_excess_publishers() -> None:
+    up = _running(*NODES)
+    view = _view(up)
+    topics = g.published_topics(NODES, SPEC)
+    assert '/control/command' in topics and '/sim/ready' not in topics
+    assert g.excess_publishers(NODES, SPEC, view) == ()
+    doubled = g.GraphView(view.nodes, {**view.publishers, '/control/command': ('heading_controller', 'my_heading')},
+                          view.subscribers)
+    assert g.excess_publishers(NODES, SPEC, doubled) == (
+        '/control/command: 2 publishers (heading_controller, my_heading), the graph has 1',)
