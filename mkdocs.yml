@@ -8,6 +8,7 @@ exclude_docs: |
   hooks/
 hooks:
   - docs/hooks/contract.py
+  - docs/hooks/protocol.py
 
 validation:
   nav:
@@ -70,6 +71,7 @@ nav:
   - Scenarios and seas: scenarios.md
   - Architecture: architecture.md
   - The message contract: contract.md
+  - The node protocol: protocol.md
   - Papers:
       - Gao et al. 2012 — CTE/LOS and depth SMC: papers/gao2012.md
       - Guo et al. 2003 — sliding-mode fuzzy heading: papers/guo2003.md

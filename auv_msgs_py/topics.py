@@ -18,6 +18,12 @@ class QosSpec:
     transient_local: bool = False
     depth: int = 10
 
+    @property
+    def words(self) -> str:
+        """The spec in words: reliability, durability, history depth."""
+        return ', '.join(('reliable' if self.reliable else 'best effort',
+                          'transient-local' if self.transient_local else 'volatile', f'depth {self.depth}'))
+
 
 #: Every sample matters. The depth is for the recorder, which is outside the lockstep chain:
 #: while it compresses a chunk it may fall seconds behind, and a shallow reliable history would

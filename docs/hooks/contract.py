@@ -44,12 +44,6 @@ def anchor(name: str) -> str:
     return name.strip('/').replace('/', '-').replace('_', '-')
 
 
-def qos_text(qos: tp.QosSpec) -> str:
-    """A QoS spec in words: reliability, durability, history depth."""
-    return ', '.join(('reliable' if qos.reliable else 'best effort',
-                      'transient-local' if qos.transient_local else 'volatile', f'depth {qos.depth}'))
-
-
 def _kinds_that(topic: str, role: str) -> list[str]:
     return [k.name for k in KINDS.values() if topic in getattr(k, role)]
 
@@ -65,7 +59,7 @@ def topics_table(described: set[str]) -> str:
     for t in all_topics():
         name = f'[`{t.name}`](#{anchor(t.name)})' if t.name in described else f'`{t.name}`'
         subscribers = _kinds_that(t.name, 'subscribes') + ([RECORDER] if t.name in recorded else [])
-        rows.append(f'| {name} | {t.type} | {qos_text(t.qos)} | {_code(_kinds_that(t.name, "publishes"))} '
+        rows.append(f'| {name} | {t.type} | {t.qos.words} | {_code(_kinds_that(t.name, "publishes"))} '
                     f'| {_code(subscribers)} | {"yes" if t.name in recorded else "no"} |')
     return '\n'.join(rows)
 

@@ -1,7 +1,8 @@
 """The node-kind table is the one list of node kinds: every kind's module has its entry function
 and node class, setup.py's console scripts are derived from it, the docs' contract page lists every
-kind and every topic (generated from the table and the topics module at build time), and the
-scenario's default node set and the graph's endpoints come from it."""
+kind and every topic (generated from the table and the topics module at build time), the
+protocol page gives every kind its rule and every scenario its joints, and the scenario's default
+node set and the graph's endpoints come from it."""
 
 from __future__ import annotations
 
@@ -33,8 +34,8 @@ def test_installed_console_scripts_are_the_table() -> None:
     assert installed == dict(line.split(' = ') for line in console_scripts())
 
 
-def _contract_hook() -> ModuleType:
-    spec = importlib.util.spec_from_file_location('docs_contract_hook', ROOT / 'docs' / 'hooks' / 'contract.py')
+def _hook(name: str) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(f'docs_{name}_hook', ROOT / 'docs' / 'hooks' / f'{name}.py')
     assert spec is not None and spec.loader is not None
     hook = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(hook)
@@ -46,19 +47,34 @@ def _rows(page: str) -> set[str]:
 
 
 def test_the_contract_page_lists_every_node_kind_and_topic() -> None:
-    page = _contract_hook().render((ROOT / 'docs' / 'contract.md').read_text(encoding='utf-8'))
+    page = _hook('contract').render((ROOT / 'docs' / 'contract.md').read_text(encoding='utf-8'))
     assert set(KINDS) <= _rows(page)
     assert {t.name for t in tp.BY_NAME.values()} <= _rows(page)
     assert '<!-- generated' not in page
 
 
 def test_a_topic_added_to_the_topics_module_shows_up_and_stale_prose_warns(monkeypatch, caplog) -> None:
-    hook = _contract_hook()
+    hook = _hook('contract')
     monkeypatch.setattr(tp, 'NEW_TOPIC', tp.Topic('/new/topic', 'std_msgs/msg/String'), raising=False)
     with caplog.at_level(logging.WARNING):
         page = hook.render('<!-- generated: topics -->\n<!-- generated: node-kinds -->\n\n### `/gone` {#gone}\n')
     assert '/new/topic' in _rows(page)
     assert any('/gone' in r.getMessage() for r in caplog.records)
+
+
+def test_the_protocol_page_gives_every_kind_its_rule_and_topics_and_every_scenario_its_joints() -> None:
+    page = _hook('protocol').render((ROOT / 'docs' / 'protocol.md').read_text(encoding='utf-8'))
+    assert '<!-- generated' not in page
+    for kind in KINDS.values():
+        section = page.split(f'### `{kind.name}`\n\n', 1)[1].split('\n### ', 1)[0]
+        assert section.startswith(kind.answers[0].upper() + kind.answers[1:])
+        for topic in kind.optional:
+            assert f'| `{topic}` | `{tp.BY_NAME[topic].type}` |' in section
+            assert re.search(rf'`{re.escape(topic)}` \|[^\n]*\| optional \|', section)
+    assert ('| `gao2012_s_route` | nps_auv2 | heading: `rudder` (position, rad)<br>depth: `stern_plane` '
+            '(position, rad) | `bow_plane`, `propeller` |') in page
+    assert ('| `guo2003_square` | auv_hm1 | heading: `thruster_port` (effort, N), `thruster_starboard` '
+            '(effort, N) | — |') in page
 
 
 def test_default_node_sets_and_endpoints_come_from_the_table() -> None:
