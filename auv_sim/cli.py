@@ -57,6 +57,14 @@ def _parser() -> argparse.ArgumentParser:
                                                 'else a free one of 1..101); refused while another run holds it')
     run.add_argument('--analyze', action='store_true', help='analyse the bag at the end (BAG/analysis/)')
     sub.add_parser('list', help='list scenarios')
+    chk = sub.add_parser('check-node', help='fly a short scenario with your own node of KIND and report, a line '
+                                            'each, where it breaks the protocol (exit 0 only when it conforms)')
+    chk.add_argument('kind', metavar='KIND', help='the node kind it replaces (any but the plant)')
+    chk.add_argument('node_command', metavar='COMMAND', help='its command line, e.g. "python3 my_node.py"')
+    chk.add_argument('--scenario', help='the scenario to fly (default: one of the kind\'s, see docs/protocol.md)')
+    chk.add_argument('--set', action='append', default=[], metavar='KEY=VALUE', dest='sets',
+                     help='change one scenario field (repeatable)')
+    chk.add_argument('--bag', help='keep the check\'s bag in this new directory (default: deleted)')
     check = sub.add_parser('check', help='validate a scenario (and its vehicle, sea and sensors) without running it')
     check.add_argument('scenario', help='a name under config/scenarios/ or a path to a YAML file')
     check.add_argument('--sea', help='sea state to validate it with')
@@ -203,6 +211,19 @@ def _summary_lines(result: RunResult, bag_state: str | None) -> list[str]:
     return lines
 
 
+def _check_node(args: argparse.Namespace) -> int:
+    from auv_sim.check_node import check_node
+    from auv_sim.launcher import check_bag_target
+
+    bag = Path(args.bag) if args.bag is not None else None
+    if bag is not None:
+        check_bag_target(bag)
+    verdict = check_node(args.kind, args.node_command, args.scenario, args.sets, bag)
+    for line in verdict.lines():
+        print(line, flush=True)
+    return 0 if verdict.conforms else 1
+
+
 def _run_headless(scenario: Scenario) -> int:
     from auv_sim.headless import headless_metrics, run_headless
 
@@ -281,6 +302,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                   f'seed {scenario.seed}, sensors {scenario.sensor_preset or "exact"}: '
                   f'{", ".join(x.kind for x in scenario.sensors)}, nodes {", ".join(scenario.nodes)})')
             return 0
+        if args.command == 'check-node':
+            return _check_node(args)
         if args.command == 'analyze':
             return _analyze(args.bag, args.out, args.format)
         if args.command == 'bag':

@@ -445,10 +445,12 @@ def _start(label: str, command: list[str], env: dict[str, str], log: IO[bytes],
         raise LaunchError(f'node process {label!r}: cannot start it: {exc.strerror or exc}') from exc
 
 
-def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout) -> RunResult:
+def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.stdout,
+                      probe: Callable[[Node], None] | None = None) -> RunResult:
     """Every node in its own process, or in the process of its group (``opts.compose``), supervised.
     The command lines are made before anything starts; the set file (``SET_FILE``) is written
-    before the first node process starts."""
+    before the first node process starts. ``probe`` is called with the launcher's monitor node
+    after every turn of its executor (``auv_sim.check_node`` reads the ROS graph with it)."""
     own = [n for n in scenario.nodes if n not in scenario.external]
     commands = {group_label(g): group_command(g, opts, scenario) for g in process_groups(own, opts.compose)}
     commands.update(external_commands(scenario, opts))
@@ -482,6 +484,8 @@ def run_multi_process(scenario: Scenario, opts: RunOptions, out: TextIO = sys.st
             while outcome is None:
                 executor.spin_once(timeout_sec=0.1)
                 progress.update(monitor.sim_time)
+                if probe is not None:
+                    probe(monitor)
                 died = _died(procs, log_dir)
                 outcome = (died, False) if died is not None else watch.check(executor)
             wall = time.monotonic() - start
