@@ -86,6 +86,7 @@ nav:
   - Failure behaviour: failure-behaviour.md
   - Benchmarks: benchmarks.md
   - Extending: extending.md
+  - Bring your own node: own-node.md
   - API reference:
       - reference/index.md
       - Contract (auv_msgs_py): reference/contract.md
