@@ -429,7 +429,8 @@ def _died(procs: dict[str, subprocess.Popen[bytes]], log_dir: Path) -> str | Non
     for label, proc in procs.items():
         if proc.poll() is not None:
             tail = (log_dir / f'{label}.log').read_text(errors='replace').strip().splitlines()[-5:]
-            return f'node {label!r} died (exit {proc.returncode}): ' + ' | '.join(tail)
+            said = f': {" | ".join(tail)}' if tail else ', its log empty'
+            return f'node {label!r} died (exit {proc.returncode}){said}'
     return None
 
 

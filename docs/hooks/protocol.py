@@ -1,6 +1,6 @@
 """MkDocs hook: the node protocol page, generated from the code at build time.
 
-``docs/protocol.md`` holds three markers, replaced here on every build:
+``docs/protocol.md`` holds these markers, replaced here on every build:
 
 * ``<!-- generated: kinds -->`` — a section per kind of ``auv_msgs_py.node_kinds.KINDS``: its
   lockstep rule (``NodeKind.answers``), then a table of its topics in and out with their ROS types
@@ -11,7 +11,9 @@
   ``timing.step_timeout``;
 * ``<!-- generated: settle -->`` — the settle time the plant gives a node that does not announce
   itself (``auv_ros.graph.EXTERNAL_SETTLE_S``); ``<!-- generated: startup -->`` the launcher's
-  start-up timeout (``auv_sim.launcher.RunOptions.startup_timeout``).
+  start-up timeout (``auv_sim.launcher.RunOptions.startup_timeout``);
+* ``<!-- generated: checks -->`` — the scenario and sets ``auv-sim check-node`` checks each kind
+  on (``auv_sim.check_node.CHECKS``), and its duration and timeouts.
 
 A topic, kind, scenario or joint added to the code appears without editing the page.
 """
@@ -27,6 +29,7 @@ from auv_dynamics.world import sensor_every
 from auv_msgs_py import topics as tp
 from auv_msgs_py.node_kinds import KINDS, RECORDER, NodeKind
 from auv_ros.graph import EXTERNAL_SETTLE_S
+from auv_sim import check_node
 from auv_sim.launcher import RunOptions
 
 LOG = logging.getLogger('mkdocs.hooks.protocol')
@@ -35,6 +38,7 @@ KINDS_MARK = '<!-- generated: kinds -->'
 JOINTS_MARK = '<!-- generated: joints -->'
 SETTLE_MARK = '<!-- generated: settle -->'
 STARTUP_MARK = '<!-- generated: startup -->'
+CHECKS_MARK = '<!-- generated: checks -->'
 
 
 def _topic_row(direction: str, name: str, kind: NodeKind) -> str:
@@ -90,11 +94,23 @@ def joints_table() -> str:
     return '\n'.join(rows)
 
 
+def checks_table() -> str:
+    """Per kind: the scenario ``auv-sim check-node`` flies it on, its sets, and the check's times."""
+    rows = ['| kind | scenario | sets |', '|---|---|---|']
+    rows += [f'| `{kind}` | `{check.scenario}` | {", ".join(f"`{s}`" for s in check.sets) or "—"} |'
+             for kind, check in check_node.CHECKS.items()]
+    rows.append('')
+    rows.append(f'It flies {check_node.DURATION_S:g} s of sim time (less if the scenario is shorter), each step '
+                f'with a timeout of {check_node.STEP_TIMEOUT_S:g} s, and waits up to '
+                f'{check_node.STARTUP_TIMEOUT_S:g} s for the graph to be ready.')
+    return '\n'.join(rows)
+
+
 def render(markdown: str) -> str:
     """The protocol page's markdown with its generated parts in place."""
     startup = next(f.default for f in dataclasses.fields(RunOptions) if f.name == 'startup_timeout')
     parts = {KINDS_MARK: kinds_sections(), JOINTS_MARK: joints_table(), SETTLE_MARK: f'{EXTERNAL_SETTLE_S:g} s',
-             STARTUP_MARK: f'{startup:g} s'}
+             STARTUP_MARK: f'{startup:g} s', CHECKS_MARK: checks_table()}
     for mark, text in parts.items():
         if mark not in markdown:
             LOG.warning('protocol.md lacks the marker %s', mark)

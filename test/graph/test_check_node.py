@@ -1,4 +1,4 @@
-"""``auv-sim check-node``: the example heading controller conforms; each deliberate fault of
+"""``auv-sim check-node``: each example (heading, depth, navigator) conforms; each deliberate fault of
 ``faulty_heading.py`` (and a wrong joint by parameter) gets its own line and exit 1; a kind that
 cannot be checked is one line and exit 2."""
 
@@ -23,9 +23,15 @@ def _check(kind: str, command: str) -> subprocess.CompletedProcess[str]:
                           capture_output=True, text=True, timeout=600, check=False)
 
 
-def test_the_example_heading_controller_conforms() -> None:
-    run = _check('heading_controller', EXAMPLE)
-    assert (run.returncode, run.stdout) == (0, HEAD + 'conforms (400 steps, 20.00 s of sim time)\n'), run.stderr
+@pytest.mark.parametrize(('kind', 'example', 'scenario'), [
+    ('heading_controller', 'pd_heading_controller.py', 'gao2012_s_route'),
+    ('depth_controller', 'pd_depth_controller.py', 'gao2012_z_depth'),
+    ('navigator', 'complementary_navigator.py', 'gao2012_s_route'),
+], ids=['heading', 'depth', 'navigator'])
+def test_each_example_conforms(kind: str, example: str, scenario: str) -> None:
+    run = _check(kind, f'{sys.executable} {ROOT / "examples" / example}')
+    assert (run.returncode, run.stdout) == (
+        0, f'check-node {kind} on {scenario}: conforms (400 steps, 20.00 s of sim time)\n'), run.stderr
 
 
 @pytest.mark.parametrize(('command', 'first'), [
@@ -56,7 +62,8 @@ def test_a_stalled_lockstep_is_blamed_on_the_steps_that_timed_out() -> None:
 def test_a_node_that_dies_is_one_line() -> None:
     run = _check('heading_controller', f'{sys.executable} -c "raise SystemExit(3)"')
     assert run.returncode == 1
-    assert run.stdout.splitlines()[1:] == ["  FAIL died: node 'external-heading_controller' died (exit 3): "]
+    assert run.stdout.splitlines()[1:] == [
+        "  FAIL died: node 'external-heading_controller' died (exit 3), its log empty"]
 
 
 @pytest.mark.parametrize(('kind', 'message'), [

@@ -75,6 +75,8 @@ def test_the_protocol_page_gives_every_kind_its_rule_and_topics_and_every_scenar
             '(position, rad) | `bow_plane`, `propeller` |') in page
     assert ('| `guo2003_square` | auv_hm1 | heading: `thruster_port` (effort, N), `thruster_starboard` '
             '(effort, N) | — |') in page
+    assert ('| `navigator` | `gao2012_s_route` | `command_source.navigation={type: dead_reckoning}` |\n'
+            '| `waypoint_switcher` | `gao2012_s_route` | — |') in page   # what check-node flies
 
 
 def test_default_node_sets_and_endpoints_come_from_the_table() -> None:
