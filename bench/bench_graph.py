@@ -74,7 +74,7 @@ def _s_route(tmp: Path) -> None:
         assert results[label].ok, results[label].reason
     base = next(iter(results.values())).real_time_factor
     for label, res in results.items():
-        print(f'{name} calm, {label:24s}: {res.real_time_factor:6.1f}x real time '
+        print(f'{name} calm, {label:28s}: {res.real_time_factor:6.1f}x real time '
               f'({res.sim_time:.0f} s sim in {res.wall_time:.1f} s wall), {res.real_time_factor / base:4.2f}x '
               f'one process per node')
 
