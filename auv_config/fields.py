@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import math
 import reprlib
-from collections.abc import Iterable, Mapping, Sequence
-from typing import Any
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any, TypeVar
 
 from auv_config.errors import ConfigError
 
@@ -27,6 +28,8 @@ DISTANCE_M = 1.0e7
 DEPTH_M = 11_000.0
 
 _MISSING = object()
+#: the type of a value a reader keeps (``Fields.note``)
+V = TypeVar('V')
 Bounds = tuple[float | None, float | None]
 
 
@@ -62,6 +65,16 @@ def _key(key: Any) -> str:
     return key if isinstance(key, str) and key.isprintable() and 0 < len(key) <= 60 else shown(key)
 
 
+@dataclass(frozen=True)
+class Reading:
+    """What a reader accepted for one key: the value in the file's units (a number as a float,
+    an angle in degrees; the default if the key is absent) and the rule it obeys, in the words of
+    the field's error message ('a finite number > 0 and <= 10'; '' for a value read unchecked)."""
+
+    value: Any
+    rule: str = ''
+
+
 class Fields:
     """A mapping being validated, with the dotted path of where it came from."""
 
@@ -70,6 +83,8 @@ class Fields:
             raise ConfigError(f'{path}: must be a mapping, got {type(data).__name__}')
         self.data: Mapping[str, Any] = data
         self.path = path
+        #: key → what was read there: a value, or the mapping read with ``sub``
+        self._read: dict[str, Reading | Fields] = {}
 
     def where(self, key: str) -> str:
         """Dotted path of ``key``."""
@@ -90,17 +105,42 @@ class Fields:
         """Whether ``key`` is present."""
         return key in self.data
 
-    def raw(self, key: str, default: Any = _MISSING) -> Any:
-        """The value at ``key`` unchecked, or ``default``; missing without default → error."""
+    def _value(self, key: str, default: Any) -> Any:
         if key in self.data:
             return self.data[key]
         if default is _MISSING:
             raise self.error(key, 'missing required field')
         return default
 
+    def note(self, key: str, value: V, rule: str = '') -> V:
+        """Keep ``value`` as what was accepted for ``key`` (a reader of its own calls it once the
+        value is valid), unless ``key`` was read as a mapping; returns ``value``."""
+        if not isinstance(self._read.get(key), Fields):
+            self._read[key] = Reading(value, rule)
+        return value
+
+    def raw(self, key: str, default: Any = _MISSING) -> Any:
+        """The value at ``key`` unchecked, or ``default``; missing without default → error."""
+        return self.note(key, self._value(key, default))
+
     def sub(self, key: str, default: Any = _MISSING) -> Fields:
-        """The nested mapping at ``key``."""
-        return Fields(self.raw(key, default), self.where(key))
+        """The nested mapping at ``key`` (read twice, one record of its readings)."""
+        child = Fields(self._value(key, default), self.where(key))
+        earlier = self._read.get(key)
+        if isinstance(earlier, Fields):
+            child._read = earlier._read
+        self._read[key] = child
+        return child
+
+    def readings(self) -> Iterator[tuple[tuple[str, ...], Reading]]:
+        """(key path below this mapping, reading) of every key read here and in the mappings read
+        with ``sub``, in the order first read; a key read both whole and as a mapping, as a mapping."""
+        for key, read in self._read.items():
+            if isinstance(read, Fields):
+                for path, reading in read.readings():
+                    yield (key, *path), reading
+            else:
+                yield (key,), read
 
     def number(
         self,
@@ -114,8 +154,9 @@ class Fields:
     ) -> float:
         """A finite float in [low, high] (or (low, high] with ``strict_low``), or >= low and
         <= ``ceiling`` (see ``check_number``)."""
-        return check_number(self.raw(key, default), self.where(key), low=low, high=high,
-                            strict_low=strict_low, ceiling=ceiling)
+        value = check_number(self._value(key, default), self.where(key), low=low, high=high,
+                             strict_low=strict_low, ceiling=ceiling)
+        return self.note(key, value, f'a finite number{_bounds(low, high, strict_low, ceiling)}')
 
     def positive(self, key: str, default: Any = _MISSING, *, ceiling: float | None = None) -> float:
         """A finite float > 0 (and <= ``ceiling``)."""
@@ -129,42 +170,44 @@ class Fields:
 
     def integer(self, key: str, default: Any = _MISSING, *, low: int = 0, high: int | None = None) -> int:
         """An integer in [low, high]."""
-        value = self.raw(key, default)
+        value = self._value(key, default)
         rng = f'in [{low}, {high}]' if high is not None else f'>= {low}'
         if isinstance(value, bool) or not isinstance(value, int):
             raise self.error(key, f'must be an integer {rng}, got {shown(value)}')
         if value < low or (high is not None and value > high):
             raise self.error(key, f'must be an integer {rng}, got {shown(value)}')
-        return value
+        return self.note(key, value, f'an integer {rng}')
 
     def string(self, key: str, default: Any = _MISSING, *, choices: Iterable[str] | None = None) -> str:
         """A string, optionally one of ``choices``."""
-        value = self.raw(key, default)
+        value = self._value(key, default)
         if choices is not None:
             choices = tuple(choices)
             if not isinstance(value, str) or value not in choices:
                 raise self.error(key, f'must be one of {", ".join(choices)}; got {shown(value)}')
         if not isinstance(value, str):
             raise self.error(key, f'must be a string, got {shown(value)}')
-        return value
+        return self.note(key, value, f'one of {", ".join(choices)}' if choices is not None else 'a string')
 
     def boolean(self, key: str, default: Any = _MISSING) -> bool:
         """A bool."""
-        value = self.raw(key, default)
+        value = self._value(key, default)
         if not isinstance(value, bool):
             raise self.error(key, f'must be true or false, got {shown(value)}')
-        return value
+        return self.note(key, value, 'true or false')
 
     def vector(self, key: str, length: int, default: Any = _MISSING, *, low: float | Sequence[float] | None = None,
                high: float | Sequence[float] | None = None) -> tuple[float, ...]:
         """A list of ``length`` finite numbers, each in [low, high] (a bound per component if a sequence)."""
-        value = self.raw(key, default)
+        value = self._value(key, default)
         if not isinstance(value, list | tuple) or len(value) != length:
             raise self.error(key, f'must be a list of {length} numbers, got {shown(value)}')
         lows = low if isinstance(low, Sequence) else (low,) * length
         highs = high if isinstance(high, Sequence) else (high,) * length
-        return tuple(check_number(v, f'{self.where(key)}[{i}]', low=lo, high=hi)
-                     for i, (v, lo, hi) in enumerate(zip(value, lows, highs, strict=True)))
+        out = tuple(check_number(v, f'{self.where(key)}[{i}]', low=lo, high=hi)
+                    for i, (v, lo, hi) in enumerate(zip(value, lows, highs, strict=True)))
+        self.note(key, list(out), f'a list of {length} finite numbers')
+        return out
 
 
 def check_number(
@@ -232,4 +275,5 @@ def rows(f: Fields, key: str, names: str, least: int, bounds: Sequence[Bounds],
             raise ConfigError(f'{where}[{i}]: must be [{names}], got {shown(p)}')
         out.append(tuple(check_number(v, f'{where}[{i}][{j}]', low=low, high=high)
                          for j, (v, (low, high)) in enumerate(zip(p, bounds, strict=True))))
+    f.note(key, [list(row) for row in out], f'a list of at least {least} [{names}] {noun}')
     return out

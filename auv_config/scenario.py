@@ -16,7 +16,7 @@ from pathlib import Path
 from auv_config.disturbance import parse_disturbance
 from auv_config.errors import ConfigError
 from auv_config.external import parse_external
-from auv_config.fields import ANGLE_DEG, DEPTH_M, DISTANCE_M, Fields, shown
+from auv_config.fields import ANGLE_DEG, DEPTH_M, DISTANCE_M, Fields, Reading, shown
 from auv_config.files import config_dir, is_file, read_yaml
 from auv_config.gnc import GncConfig, parse_gnc
 from auv_config.joints import joint_keys, joint_values
@@ -93,6 +93,9 @@ class Scenario:
     #: kinds whose node is the user's own process (``auv_config.external``): kind → its command
     #: line, or None for one the user starts by hand
     external: Mapping[str, tuple[str, ...] | None] = field(default_factory=dict)
+    #: what the scenario was built from, key by key: dotted path (``command_source.guidance.lookahead``)
+    #: → the value read, defaults filled in, and its rule (``Fields.readings``)
+    readings: Mapping[str, Reading] = field(default_factory=dict)
 
     @property
     def duration(self) -> float:
@@ -280,7 +283,7 @@ def load_scenario(
     model_error, plant_vehicle = (parse_model_error(f.sub('model_error'), vehicle) if f.has('model_error')
                                   else ({}, None))
     nodes = _nodes(f, kind, gnc, {'obstacles'} if f.has('obstacles') else set())
-    return Scenario(
+    scenario = Scenario(
         name=_name(f),
         description=f.string('description', ''),
         vehicle=vehicle,
@@ -302,4 +305,5 @@ def load_scenario(
         plant_vehicle=plant_vehicle,
         external=parse_external(f, nodes),
     )
+    return replace(scenario, readings={'.'.join(path): reading for path, reading in f.readings()})
 

@@ -44,6 +44,7 @@ def parse(f: Fields, ctx: BuildContext) -> OneJoint[DepthSmcParams]:
         SurfaceDesign.place(model, poles)
     except (ValueError, np.linalg.LinAlgError) as exc:
         raise f.error('poles', str(exc)) from exc
+    f.note('poles', list(poles), f'a list of {len(model.b)} finite numbers >= {POLE_MIN:g} (1/s), one of them 0')
     phi0 = f.positive('phi0', d.phi0, ceiling=PHI0_MAX)
     vehicle = ctx.vehicle
     initial = ctx.initial.actuators
