@@ -45,6 +45,7 @@ from auv_msgs_py import topics as tp
 from auv_msgs_py.node_kinds import RECORDER
 from auv_msgs_py.topics import Topic
 from auv_ros import graph
+from auv_ros.law_parameters import declare_law_parameters
 from auv_ros.process import LauncherWatch, StopSignals
 from auv_ros.qos import to_rclpy
 
@@ -100,23 +101,37 @@ def sets_parameter(value: object) -> tuple[str, ...]:
     return tuple(value)
 
 
+#: the parameters every scenario node declares, read-only: name → (default, description)
+SCENARIO_PARAMETERS: dict[str, tuple[Any, str]] = {
+    'scenario': ('turning_circle', 'the scenario: a name under config/scenarios or a YAML file'),
+    'sea': ('', 'the sea: a named one (a+b combines them) or a YAML file; empty: the scenario\'s'),
+    'seed': (-1, 'the seed of every random draw; -1: the scenario\'s'),
+    'mode': ('lockstep', 'lockstep (as fast as the nodes answer) or realtime (paced to the wall clock)'),
+    'set': ('[]', 'the run\'s --set KEY=VALUE: a string array, or a JSON list of strings in a string'),
+    'set_file': ('', 'a file with the run\'s --set (a JSON list; the launcher\'s, a command line is bounded); '
+                     'empty: the set parameter\'s'),
+    'record_topics': ([t.name for t in tp.CONTRACT],
+                      'the topics the recorder writes (those some node of the graph publishes)'),
+    'wait_report': (WAIT_REPORT_S, 'wall seconds between the logs of what a waiting node lacks; 0: none'),
+}
+
+
 class ScenarioNode(Node):
-    """A node of a scenario graph: loads the scenario and takes part in the barrier."""
+    """A node of a scenario graph: loads the scenario and takes part in the barrier.
+
+    Its parameters are read-only, all read at start-up: the scenario's (``SCENARIO_PARAMETERS``)
+    and its law's (``auv_config.law_parameters``: ``controllers.heading.lam`` …, the scenario's
+    values). A law parameter changes before start as a set (``-p set:="['NAME=VALUE']"``, or
+    ``auv-sim run --set NAME=VALUE``); none changes once the node runs."""
 
     kind = ''
 
     def __init__(self, context: Context, overrides: Mapping[str, Any] | None = None) -> None:
         params = [Parameter(k, value=v) for k, v in (overrides or {}).items()]
         super().__init__(self.kind, context=context, parameter_overrides=params)
-        self.declare_parameter('scenario', 'turning_circle')
-        self.declare_parameter('sea', '')
-        self.declare_parameter('seed', -1)
-        self.declare_parameter('mode', 'lockstep')
-        # in-process: the run's --set KEY=VALUE, a JSON list in a string or a string array
-        self.declare_parameter('set', '[]', ParameterDescriptor(dynamic_typing=True))
-        self.declare_parameter('set_file', '')     # in a process of its own: the file with that list
-        self.declare_parameter('record_topics', [t.name for t in tp.CONTRACT])
-        self.declare_parameter('wait_report', WAIT_REPORT_S)   # wall s between "waiting for" logs; 0: none
+        self.declare_parameters('', [
+            (name, default, ParameterDescriptor(description=text, read_only=True, dynamic_typing=name == 'set'))
+            for name, (default, text) in SCENARIO_PARAMETERS.items()])
         sea = self.get_parameter('sea').value or None
         seed = self.get_parameter('seed').value
         self.scenario: Scenario = load_scenario(
@@ -126,6 +141,7 @@ class ScenarioNode(Node):
             mode=self.get_parameter('mode').value,
             sets=self._sets(),
         )
+        declare_law_parameters(self, self.kind, self.scenario)
         sc = self.scenario
         self.joint_names = sc.vehicle.actuator_names
         self.joint_fields = sc.vehicle.joint_fields

@@ -7,6 +7,10 @@ sliding-mode law also publishes its surface σ, boundary layer φ, equivalent co
 feasibility on /control/<plane>/state, an adaptive law its errors and parameter estimates.
 Non-finite inputs are rejected and counted; that step gets no command from here (the limiter
 holds it).
+
+Parameters (read-only, ``docs/extending.md``): the scenario's and the law's, ``controllers.<plane>.type``
+and each of its keys (``controllers.heading.lam`` …); one changes before start as a set
+(``-p set:="['controllers.heading.lam=0.2']"``).
 """
 
 from __future__ import annotations

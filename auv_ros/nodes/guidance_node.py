@@ -4,6 +4,10 @@ For every /nav/odom and /guidance/leg of one stamp t_k it publishes the guidance
 /guidance/state (active waypoint, mode, cross-track error, headings, distance to go,
 along-track distance, depth reference and its rate) and the reference pose on
 /guidance/reference. Non-finite inputs are rejected and counted.
+
+Parameters (read-only, ``docs/extending.md``): the scenario's and the law's, ``guidance.type`` and each
+of its keys (``guidance.lookahead`` …); one changes before start as a set
+(``-p set:="['guidance.lookahead=20']"``).
 """
 
 from __future__ import annotations

@@ -11,6 +11,9 @@ at no plant step: ``auv_pipeline.command_parts``) are warned of once each and co
 /mission/status says aborted, the failsafe command (``safe``) replaces every command; it is
 sent at once, stamped with the latest /clock, and again on every /clock tick (the rate limits
 still apply: the actuators ramp to it). Saturation time per joint and those counts go to /control/limiter_status.
+
+Parameters (read-only, ``docs/extending.md``): the scenario's and the stage's, ``fixed.<joint>``,
+``safe.<joint>`` and ``initial.actuators.<joint>``; one changes before start as a set.
 """
 
 from __future__ import annotations

@@ -7,6 +7,10 @@ counted; the step goes on without them. A sensor silent for longer than
 ``navigation.stale_timeout`` of sim time (judged on the stamps of the others' readings) is a
 fault, reported once on /nav/status (level ERROR, ``reason``): the waypoint switcher aborts
 the mission on it. (All sensors silent stops /nav/odom, which the switcher times out on.)
+
+Parameters (read-only, ``docs/extending.md``): the scenario's and the navigator's, ``navigation.type``
+and each of its keys (``navigation.initial_sigma`` …); one changes before start as a set
+(``-p set:="['navigation.initial_sigma=1']"``).
 """
 
 from __future__ import annotations

@@ -13,6 +13,9 @@ those nodes lacks. It refuses to start a graph with more publishers on a topic t
 have (``graph.excess_publishers``: a kind started twice).
 Non-finite commands are rejected and counted, never integrated; a state that diverges or a
 hull that broaches stops the plant with the reason.
+
+Parameters (read-only, ``docs/extending.md``): the scenario's and the plant's, ``vehicle``, ``timing.*``,
+``time_limit``, ``initial.*``, ``sensors.*``, ``disturbance.*``, …; one changes before start as a set.
 """
 
 from __future__ import annotations

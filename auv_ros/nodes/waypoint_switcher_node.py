@@ -7,6 +7,10 @@ reports /mission/status complete, and aborted once ``command_source.duration`` i
 /nav/odom falls silent for longer than ``navigation.stale_timeout`` of sim time (read on
 /clock), or the navigator reports a fault on /nav/status (a silent sensor), it reports aborted
 with the reason, which puts the limiter into its failsafe command.
+
+Parameters (read-only, ``docs/extending.md``): the scenario's and the route's, ``route.waypoints`` (its
+JSON text), ``route.switching.*``, ``duration`` and ``navigation.stale_timeout``; one changes before
+start as a set.
 """
 
 from __future__ import annotations
