@@ -195,8 +195,8 @@ def observing(monkeypatch: pytest.MonkeyPatch) -> Iterator[tuple[list[Observer],
     gate: list[str] = []
     lease = launcher.lease_domain
 
-    def lease_and_observe() -> DomainLease:
-        held = lease()
+    def lease_and_observe(*, asked: int | None = None) -> DomainLease:
+        held = lease(asked=asked)
         started.append(Observer(held.domain_id))
         return held
 
