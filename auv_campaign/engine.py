@@ -3,12 +3,13 @@
 By default an embedded ``LocalCluster`` with one single-threaded worker process per core (the
 runs are pure Python and hold the GIL); ``scheduler='tcp://host:8786'`` submits to an existing
 cluster unchanged (its workers need this package installed). Each run is one task
-(``auv_campaign.worker.execute``). The runs are listed and handed out one at a time, as many at
-once as the cluster has worker threads: a finished run's row is on disk
-(``auv_campaign.results``) before the next run is submitted, so whatever ends the campaign it
-loses at most the runs in flight, and a re-started one skips every row it holds. Progress is a
-tqdm bar: runs done / total, failures, ETA and the aggregate real-time factor (sim seconds
-flown per wall second, all workers together).
+(``auv_campaign.worker.execute``; in a ``mode: graph`` campaign each task starts the run's
+launcher, ``auv_campaign.graph_run``, and its bag goes under ``<out>/bags/``). The runs are
+listed and handed out one at a time, as many at once as the cluster has worker threads: a
+finished run's row is on disk (``auv_campaign.results``) before the next run is submitted, so
+whatever ends the campaign it loses at most the runs in flight, and a re-started one skips every
+row it holds. Progress is a tqdm bar: runs done / total, failures, ETA and the aggregate
+real-time factor (sim seconds flown per wall second, all workers together).
 
 The campaign ends early, with its rows kept and the reason in its summary, on SIGINT, SIGTERM
 or SIGHUP, on a full disk, and when the cluster has had no worker for ``no_worker_timeout``
@@ -17,10 +18,10 @@ seconds.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 import re
-import threading
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -31,11 +32,12 @@ from distributed import Client, LocalCluster, wait
 from distributed.diagnostics.plugin import WorkerPlugin
 
 from auv_campaign.errors import CampaignError, StoreFull
+from auv_campaign.graph_run import GraphOptions, watch_parent
 from auv_campaign.results import ResultStore
 from auv_campaign.runs import RunSpec, expand
 from auv_campaign.spec import CampaignSpec, report_settings, spec_hash
 from auv_campaign.worker import execute, identity
-from auv_ros.process import LauncherWatch, StopSignals
+from auv_ros.process import StopSignals
 
 #: seconds between looks at the signals and the cluster while no run finishes
 POLL_S = 0.5
@@ -45,6 +47,8 @@ NO_WORKER_S = 60.0
 RESPAWN_S = 15.0
 #: seconds to reach a --scheduler
 CONNECT_S = 10.0
+#: the directory under --out of a graph campaign's bags (``auv_campaign.graph_run``), one per run id
+BAGS = 'bags'
 #: a Dask scheduler address: protocol://host:port (IPv6 hosts in brackets)
 ADDRESS = re.compile(r'(tcp|tls)://(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9][A-Za-z0-9.-]*):(\d{1,5})')
 
@@ -89,14 +93,7 @@ class ParentWatch(WorkerPlugin):
 
     def setup(self, worker: Any) -> None:
         """Start watching the worker process's parent."""
-        watch = LauncherWatch(str(os.getppid()))
-        threading.Thread(target=_exit_when_gone, args=(watch,), name='parent-watch', daemon=True).start()
-
-
-def _exit_when_gone(watch: LauncherWatch) -> None:
-    while not watch.gone():
-        time.sleep(0.5)
-    os._exit(1)
+        watch_parent(lambda: os._exit(1))
 
 
 def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
@@ -152,8 +149,9 @@ class _Respawn:
 class _Flight:
     """The runs in flight on the cluster, topped up to its worker threads as rows are written."""
 
-    def __init__(self, client: Any, campaign: str, todo: Iterator[RunSpec], cluster: Any) -> None:
-        self.client, self.campaign, self.todo = client, campaign, todo
+    def __init__(self, client: Any, campaign: str, todo: Iterator[RunSpec], cluster: Any,
+                 graph: GraphOptions | None) -> None:
+        self.client, self.campaign, self.todo, self.graph = client, campaign, todo, graph
         self.futures: dict[Any, RunSpec] = {}
         self._respawn = _Respawn(cluster) if cluster is not None else None
         self._workers, self._next_look = 0, 0.0
@@ -174,7 +172,8 @@ class _Flight:
             run = next(self.todo, None)
             if run is None:
                 return
-            future = self.client.submit(execute, run, self.campaign, pure=False, key=f'run-{run.run_id}')
+            future = self.client.submit(execute, run, self.campaign, self.graph, pure=False,
+                                        key=f'run-{run.run_id}')
             self.futures[future] = run
 
     def finished(self) -> list[dict[str, Any]]:
@@ -236,7 +235,9 @@ def _on_cluster(spec: CampaignSpec, store: ResultStore, scheduler: str | None, w
 
     client, cluster = _client(scheduler, workers)
     bar = tqdm(total=spec.size, initial=len(store.done), unit='run', disable=not progress, dynamic_ncols=True)
-    flight = _Flight(client, spec.name, (r for r in expand(spec) if r.run_id not in store.done), cluster)
+    bags = store.out.absolute() / BAGS
+    graph = GraphOptions(str(bags), spec.keep_bags) if spec.mode == 'graph' else None
+    flight = _Flight(client, spec.name, (r for r in expand(spec) if r.run_id not in store.done), cluster, graph)
     try:
         return _fly(flight, store, tally, bar, signals, no_worker_timeout, on_row)
     finally:
@@ -245,6 +246,8 @@ def _on_cluster(spec: CampaignSpec, store: ResultStore, scheduler: str | None, w
         client.close()
         if cluster is not None:
             cluster.close()
+        with contextlib.suppress(OSError):   # no bag kept (or none yet): the directory goes
+            bags.rmdir()
 
 
 def _fly(flight: _Flight, store: ResultStore, tally: _Tally, bar: Any, signals: StopSignals,

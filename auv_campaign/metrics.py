@@ -1,4 +1,4 @@
-"""The end-of-run metrics of one headless run as one flat row of numbers.
+"""The end-of-run metrics of one run (headless, or a graph run's bag) as one flat row of numbers.
 
 Everything the analysis computes of a run at its end (``auv_analysis.trace.RunMetrics``: route,
 depth, heading, glider) plus the limiter's saturation, pooled into scalars a campaign can
@@ -11,12 +11,11 @@ part of every level leg; glider pitch errors pool the glide and ascent phases.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from auv_analysis.trace import RunMetrics
 from auv_analysis.tracking_metrics import TrackingMetrics
-from auv_control.limiter import SaturationRateLimiter
 from auv_msgs_py.mission import Route
 
 
@@ -70,10 +69,11 @@ def _largest(values: Iterable[float]) -> float:
     return max(finite) if finite else math.nan
 
 
-def metrics_row(metrics: RunMetrics, tracking: TrackingMetrics | None, route: Route, limiter: SaturationRateLimiter,
-                joints: Iterable[str]) -> dict[str, float]:
+def metrics_row(metrics: RunMetrics, tracking: TrackingMetrics | None, route: Route,
+                saturation: Mapping[str, tuple[float, float]]) -> dict[str, float]:
     """The flat metrics of one run (NaN where the run has no such figure; ``tracking``: of a run
-    that tracked a trajectory)."""
+    that tracked a trajectory; ``saturation``: each joint's fractions of the time the limiter held
+    it at its amplitude and at its rate limit, ``auv_control.limiter.SaturationStats``)."""
     r = metrics.route
     longest = max(s.length for s in route.segments)
     legs = [s for s in r.legs if s.samples]
@@ -108,11 +108,11 @@ def metrics_row(metrics: RunMetrics, tracking: TrackingMetrics | None, route: Ro
     row['tracking_error_max'] = tracking.error_max if tracking is not None else math.nan
     row['tracking_converged_at'] = tracking.converged_at if tracking is not None else math.nan
     amplitude, rate = [], []
-    for joint, stats in zip(joints, limiter.stats, strict=True):
-        row[f'sat.{joint}.amplitude'] = stats.amplitude_fraction
-        row[f'sat.{joint}.rate'] = stats.rate_fraction
-        amplitude.append(stats.amplitude_fraction)
-        rate.append(stats.rate_fraction)
+    for joint, (amp, rt) in saturation.items():
+        row[f'sat.{joint}.amplitude'] = amp
+        row[f'sat.{joint}.rate'] = rt
+        amplitude.append(amp)
+        rate.append(rt)
     row['saturation_amplitude'] = max(amplitude, default=0.0)
     row['saturation_rate'] = max(rate, default=0.0)
     return {k: float(v) for k, v in row.items()}

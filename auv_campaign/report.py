@@ -62,7 +62,8 @@ class Group:
         return v[np.isfinite(v)]
 
 
-def _fmt(value: float, metric: str) -> str:
+def fmt_value(value: float, metric: str) -> str:
+    """A metric's value as the report shows it: fractions in %, counts whole, the rest to 3 digits."""
     if not math.isfinite(value):
         return '–'
     if metric in FRACTIONS:
@@ -72,11 +73,12 @@ def _fmt(value: float, metric: str) -> str:
     return f'{value:.3g}'
 
 
-def _stats(values: np.ndarray, metric: str) -> str:
+def stats_cell(values: np.ndarray, metric: str) -> str:
+    """A headline cell: median / 95th percentile / max of the finite values (– without any)."""
     if not len(values):
         return '–'
     med, p95 = np.percentile(values, [50, 95])
-    return f'{_fmt(med, metric)} / {_fmt(p95, metric)} / {_fmt(values.max(), metric)}'
+    return f'{fmt_value(med, metric)} / {fmt_value(p95, metric)} / {fmt_value(values.max(), metric)}'
 
 
 def passed(row: Mapping[str, Any], thresholds: Mapping[str, float]) -> bool:
@@ -144,7 +146,7 @@ def cross_table(rows: Sequence[Mapping[str, Any]], table: Mapping[str, Sequence[
             here = [r for r in runs if r['sea'] == sea]
             v = np.array([r[metric] for r in here if _finite(r, metric)])
             done = sum(r.get('outcome') == 'complete' for r in here)
-            cell = (f'{_fmt(float(np.median(v)), metric)} / {_fmt(float(np.percentile(v, 95)), metric)}'
+            cell = (f'{fmt_value(float(np.median(v)), metric)} / {fmt_value(float(np.percentile(v, 95)), metric)}'
                     if len(v) else '–')
             out.append(cell + (f' ({done}/{len(here)} complete)' if done < len(here) else ''))
         unit = METRICS[metric].unit
@@ -234,7 +236,7 @@ def campaign_report(results: Path, out: Path | None = None, fmt: str = 'png') ->
                            if any(r.get('outcome') == o for r in g.rows))
         rate = sum(passed(r, thresholds) for r in g.rows) / len(g.rows) if thresholds else math.nan
         lines.append(f'| {g.label} | {len(g.rows)} | {counts} | {f"{rate:.0%}" if thresholds else "–"} | '
-                     + ' | '.join(_stats(g.values(m), m) for m in headline) + ' |')
+                     + ' | '.join(stats_cell(g.values(m), m) for m in headline) + ' |')
     if spec.get('cross'):
         lines += ['', '## Controller × vehicle', '', 'Cells: median / 95th percentile of the plane\'s metric across '
                   'seeds (of every run that has it: an aborted run counts with what it flew), and how many runs '
@@ -248,7 +250,7 @@ def campaign_report(results: Path, out: Path | None = None, fmt: str = 'png') ->
         for r in _worst(g, headline[0]):
             v = r.get(headline[0])
             what = (f'{r.get("outcome")}: {r.get("reason")}' if r.get('outcome') != 'complete'
-                    else f'{headline[0]} {_fmt(v if v is not None else math.nan, headline[0])}')
+                    else f'{headline[0]} {fmt_value(v if v is not None else math.nan, headline[0])}')
             lines.append(f'* seed {r["seed"]} ({what}): `{_command(r, spec["name"])}`')
         lines.append('')
     problems = [r for r in rows if r.get('outcome') != 'complete']

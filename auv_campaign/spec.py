@@ -14,6 +14,9 @@ model_error:          # optional: each coefficient × a seeded factor uniform in
   coefficients: [hydrodynamics.Nr, hydrodynamics.Mq]
 wall_budget: 300      # s of wall time a run may take before it is recorded as over its budget
 duration: 600         # optional: s of sim time each run is cut to
+mode: headless        # or graph: each run a lockstep node graph (auv_sim.launcher) scored from its bag
+external: {heading_controller: python3 my_heading.py}   # graph only: nodes of one's own in every run
+keep_bags: false      # graph only: keep each run's bag (<out>/bags/<run_id>/) instead of deleting it
 headline: [cte_rms_long, cte_max_long, depth_error_rms, mission_time, saturation_rate]
 thresholds: {cte_rms_long: 1.0}             # a run passes when every listed metric is <= its bound
 table: {heading: [cte_rms_long, tracking_error_rms]}   # cross-table cells: the first metric a row has
@@ -22,6 +25,12 @@ table: {heading: [cte_rms_long, tracking_error_rms]}   # cross-table cells: the 
 The run list is the product scenarios (× cross variants) × seas × grid × seeds. Every distinct
 scenario variant is loaded once here, with the model-error factors at both ends of their range,
 so a field the scenarios reject is reported before any run starts, in the scenarios' own words.
+
+``mode: graph`` flies each run as ``auv-sim run`` would (``auv_campaign.graph_run``): its node
+graph in a ROS domain of its own, recording a bag that is scored with the headless rows' metrics.
+``external`` (``auv_config.external``) is a ``--set external.KIND=COMMAND`` of every run: the
+scenario loader checks the kinds against each scenario's graph; a node started by hand cannot
+take part in a campaign, so every kind needs its command.
 """
 
 from __future__ import annotations
@@ -53,6 +62,8 @@ DEFAULT_HEADLINE = ('cte_rms_long', 'cte_max_long', 'depth_error_rms', 'mission_
 #: plane → the metrics of its cross-table cells, the first one a row's runs have (a route or a trajectory)
 DEFAULT_TABLE = {'heading': ('cte_rms_long', 'tracking_error_rms'), 'depth': ('depth_error_rms',),
                  'speed': ('cruise_speed_rms',)}
+#: how a campaign flies its runs: the cores in a plain loop, or the lockstep node graph
+MODES = ('headless', 'graph')
 
 
 @dataclass(frozen=True)
@@ -95,6 +106,9 @@ class CampaignSpec:
     cross: bool = False
     table: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: dict(DEFAULT_TABLE))
     source: str = ''
+    mode: str = 'headless'
+    external: Mapping[str, str | tuple[str, ...]] = field(default_factory=dict)   # kind → command line
+    keep_bags: bool = False
 
     def grid_points(self) -> Iterator[dict[str, Any]]:
         """Every combination of the grid's values, one after the other (one empty point without a grid)."""
@@ -218,11 +232,29 @@ def cross_variants(scenario: str) -> list[Variant]:
     return out
 
 
+def _graph_fields(f: Fields) -> dict[str, Any]:
+    """``mode``, ``external`` and ``keep_bags``: the last two only for graph runs; every external
+    kind with its command (a string split as a shell would, or an argv list: checked, with the
+    kinds, by the scenario loader in ``_check_variants``)."""
+    mode = f.string('mode', 'headless', choices=MODES)
+    for key in ('external', 'keep_bags'):
+        if f.has(key) and mode != 'graph':
+            raise f.error(key, 'needs mode: graph (a headless run has no nodes and no bag)')
+    external: dict[str, str | tuple[str, ...]] = {}
+    for kind, command in f.sub('external', {}).data.items():
+        if not (isinstance(command, str) and command.strip()) and not (
+                isinstance(command, list) and command and all(isinstance(a, str) and a for a in command)):
+            raise f.error(f'external.{kind}', 'must be a command line (one string, or a non-empty list of strings): '
+                                              f'a campaign starts every node itself; got {shown(command)}')
+        external[str(kind)] = command if isinstance(command, str) else tuple(command)
+    return {'mode': mode, 'external': external, 'keep_bags': f.boolean('keep_bags', False)}
+
+
 def parse_spec(data: Any, where: str) -> CampaignSpec:
     """Validate a spec mapping."""
     f = Fields(data, where)
     f.only(('name', 'description', 'scenarios', 'cross', 'seas', 'seeds', 'grid', 'model_error', 'wall_budget',
-            'duration', 'headline', 'thresholds', 'table'))
+            'duration', 'headline', 'thresholds', 'table', 'mode', 'external', 'keep_bags'))
     name = f.string('name')
     if not NAME.fullmatch(name):
         raise f.error('name', f'must be letters, digits, _ . - (at most 64, not starting with . or -), '
@@ -258,6 +290,7 @@ def parse_spec(data: Any, where: str) -> CampaignSpec:
         thresholds=thresholds,
         cross=cross,
         table=table,
+        **_graph_fields(f),
     )
     if spec.size > MAX_RUNS:
         raise f.error('seeds', f'the spec lists {spec.size} runs; at most {MAX_RUNS}')
@@ -267,10 +300,12 @@ def parse_spec(data: Any, where: str) -> CampaignSpec:
 
 def run_sets(spec: CampaignSpec, variant: Variant, point: Mapping[str, Any],
              factors: Mapping[str, float]) -> tuple[str, ...]:
-    """The ``--set`` arguments of one run: the variant's swap, the duration cut, the grid point and
-    the model-error factors."""
+    """The ``--set`` arguments of one run: the variant's swap, the duration cut, the external nodes,
+    the grid point and the model-error factors."""
     cut = (set_text('duration', spec.duration),) if spec.duration is not None else ()
-    return (*variant.sets, *cut, *(set_text(k, v) for k, v in point.items()),
+    external = tuple(set_text(f'external.{k}', list(c) if isinstance(c, tuple) else c)
+                     for k, c in spec.external.items())
+    return (*variant.sets, *cut, *external, *(set_text(k, v) for k, v in point.items()),
             *(set_text(f'model_error.{c}', f) for c, f in factors.items()))
 
 
@@ -315,6 +350,9 @@ def spec_hash(spec: CampaignSpec) -> str:
             'model_error': None if spec.model_error is None else [spec.model_error.percent,
                                                                   list(spec.model_error.coefficients)],
             'wall_budget': spec.wall_budget, 'duration': spec.duration}
+    if spec.mode != 'headless':   # a headless spec's hash is what it was before graph campaigns
+        what.update(mode=spec.mode, external={k: list(c) if isinstance(c, tuple) else c
+                                              for k, c in spec.external.items()})
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()
 
 

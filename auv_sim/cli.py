@@ -25,6 +25,7 @@ from auv_ros.domains import DomainError
 from auv_sim.errors import LaunchError
 
 if TYPE_CHECKING:
+    from auv_campaign.spec import CampaignSpec
     from auv_sim.launcher import RunResult
 
 ERRORS = (ConfigError, LaunchError, BagError, BagReadError, AnalysisError, DomainError, DivergenceError,
@@ -77,7 +78,7 @@ def _parser() -> argparse.ArgumentParser:
     cmp.add_argument('bags', type=Path, nargs='+', help='two or more bags')
     cmp.add_argument('--out', type=Path, default=Path('runs/comparison'), help='output directory')
     cmp.add_argument('--format', default='png', help='figure format: png or svg')
-    camp = sub.add_parser('campaign', help='many headless runs (seeds, seas, grids, model error) on Dask, '
+    camp = sub.add_parser('campaign', help='many headless or graph runs (seeds, seas, grids, model error) on Dask, '
                                            'results in Parquet, and their report')
     camp.add_argument('spec', help='a campaign spec: a name under config/campaigns/ or a path to a YAML file')
     camp.add_argument('--out', help='results directory (default runs/campaigns/<name>/); '
@@ -89,6 +90,21 @@ def _parser() -> argparse.ArgumentParser:
     camp.add_argument('--quiet', action='store_true', help='no progress bar')
     camp.add_argument('--new', action='store_true', help='start afresh where --out holds the results of another '
                                                          'spec (they are moved to --out/previous-<time>/)')
+    ben = sub.add_parser('benchmark', help='your node through a standard suite (config/benchmarks/) as graph runs, '
+                                           'beside the built-in controllers on the same seeds')
+    ben.add_argument('--external', required=True, metavar='KIND=COMMAND',
+                     help='your node: its kind (heading_controller, depth_controller, ...) and the command that '
+                          'starts it, e.g. heading_controller="python3 my_heading.py"')
+    ben.add_argument('--suite', help='a suite: a name under config/benchmarks/ or a path to a YAML file '
+                                     '(default: the one of the plane KIND controls)')
+    ben.add_argument('--seeds', metavar='N', help='fly the suite\'s first N seeds (default: all of them)')
+    ben.add_argument('--workers', metavar='N', help='runs at once, each in its own ROS domain '
+                                                    '(default and most: one per core)')
+    ben.add_argument('--out', help='results directory (default runs/benchmarks/<suite>-<kind>/); started again '
+                                   'there with the same arguments, a benchmark skips the runs it holds')
+    ben.add_argument('--keep-bags', action='store_true', help='keep the bag of each of your runs '
+                                                              '(OUT/own/bags/<run_id>/, for auv-sim analyze)')
+    ben.add_argument('--quiet', action='store_true', help='no progress bar')
     rep = sub.add_parser('campaign-report', help='rebuild the report of a campaign from its results file')
     rep.add_argument('results', type=Path, help='a campaign\'s results.parquet')
     rep.add_argument('--out', type=Path, help='output directory (default: beside the results)')
@@ -116,22 +132,36 @@ def _compare(bags: list[Path], out: Path, fmt: str) -> int:
 
 
 def _campaign(args: argparse.Namespace) -> int:
-    from auv_campaign.engine import run_campaign, scheduler_address
+    from auv_campaign.engine import scheduler_address
     from auv_campaign.spec import load_spec
 
     if args.workers is not None and args.scheduler is not None:
         raise LaunchError('--workers sizes the embedded cluster: drop it with --scheduler')
     if args.scheduler is not None:
         scheduler_address(args.scheduler)
-    if args.out is not None and not args.out.strip():
-        raise LaunchError('--out: must name a directory, got an empty path')
     workers = _workers(args.workers)
+    out = _out(args.out)
     spec = load_spec(args.spec)
-    out = Path(args.out) if args.out is not None else Path('runs') / 'campaigns' / spec.name
-    where = args.scheduler or f'a local cluster of {workers} worker{"s" if workers > 1 else ""}'
-    print(f'campaign {spec.name}: {spec.size} runs on {where}, results in {out}', flush=True)
-    summary = run_campaign(spec, out, scheduler=args.scheduler, workers=workers, progress=not args.quiet,
-                           new=args.new)
+    out = out or Path('runs') / 'campaigns' / spec.name
+    stopped, results = _fly_campaign(spec, out, args.scheduler, workers, args.quiet, args.new)
+    return stopped if stopped is not None else _campaign_report(results, None, 'png')
+
+
+def _out(text: str | None) -> Path | None:
+    """An --out directory as given (None: the command's default)."""
+    if text is not None and not text.strip():
+        raise LaunchError('--out: must name a directory, got an empty path')
+    return Path(text) if text is not None else None
+
+
+def _fly_campaign(spec: CampaignSpec, out: Path, scheduler: str | None, workers: int, quiet: bool,
+                  new: bool) -> tuple[int | None, Path]:
+    """Fly a campaign, printing what it did; its exit status if it ended early (else None) and its results."""
+    from auv_campaign.engine import run_campaign
+
+    where = scheduler or f'a local cluster of {workers} worker{"s" if workers > 1 else ""}'
+    print(f'campaign {spec.name}: {spec.size} {spec.mode} runs on {where}, results in {out}', flush=True)
+    summary = run_campaign(spec, out, scheduler=scheduler, workers=workers, progress=not quiet, new=new)
     print(f'runs        : {summary.flown} flown now ({summary.failed} failed), {summary.skipped} already recorded, '
           f'{summary.total} in all')
     if summary.flown:
@@ -142,8 +172,48 @@ def _campaign(args: argparse.Namespace) -> int:
     if summary.stopped:
         print(f'auv-sim: campaign {summary.stopped}; its finished runs are kept in {out}: start it again to resume',
               file=sys.stderr)
-        return 128 + summary.signal if summary.signal is not None else 1
-    return _campaign_report(summary.results, None, 'png')
+        return (128 + summary.signal if summary.signal is not None else 1), summary.results
+    return None, summary.results
+
+
+def _benchmark(args: argparse.Namespace) -> int:
+    from auv_campaign.benchmark import BUILTIN, OWN, benchmark_report, benchmark_specs, default_suite, load_suite
+    from auv_campaign.results import read_results
+
+    kind, sep, command = args.external.partition('=')
+    if not sep or not kind or not command.strip():
+        raise LaunchError(f'--external: must be KIND=COMMAND (a benchmark starts your node itself in every run), '
+                          f'got {args.external!r}')
+    seeds = _count('--seeds', args.seeds)
+    workers = _workers(_count('--workers', args.workers))
+    out = _out(args.out)
+    suite = load_suite(args.suite if args.suite is not None else default_suite(kind))
+    builtin, own = benchmark_specs(suite, kind, command, seeds, args.keep_bags)
+    out = out or Path('runs') / 'benchmarks' / f'{suite.name}-{kind}'
+    rows = []
+    for spec, where in ((builtin, BUILTIN), (own, OWN)):
+        stopped, results = _fly_campaign(spec, out / where, None, workers, args.quiet, False)
+        if stopped is not None:
+            return stopped
+        if status := _campaign_report(results, None, 'png'):
+            return status
+        rows.append(read_results(results).to_pylist())
+    report, table = benchmark_report(out, suite, kind, command, rows[0], rows[1], builtin.headline)
+    print('', *table, '', f'benchmark   : {report}', sep='\n')
+    return 0
+
+
+def _count(option: str, text: str | None) -> int | None:
+    """A whole number >= 1 given to ``option`` (None if not given)."""
+    if text is None:
+        return None
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise LaunchError(f'{option}: must be a whole number >= 1, got {text!r}')
+    return value
 
 
 def _workers(asked: int | None) -> int:
@@ -292,6 +362,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _compare(args.bags, args.out, args.format)
         if args.command == 'campaign':
             return _campaign(args)
+        if args.command == 'benchmark':
+            return _benchmark(args)
         if args.command == 'campaign-report':
             return _campaign_report(args.results, args.out, args.format)
         return _run(args)
