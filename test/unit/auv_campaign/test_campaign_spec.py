@@ -42,6 +42,14 @@ def spec(**changes: Any) -> Any:
     ({'wall_budget': 0}, 'campaign c.wall_budget: must be a finite number > 0'),
     ({'table': {'roll': 'cte_rms'}}, 'campaign c.table.roll: unknown field; allowed: heading, depth, speed'),
     ({'name': '../x'}, 'campaign c.name: must be letters, digits'),
+    ({'mode': 'swarm'}, "campaign c.mode: must be one of headless, graph; got 'swarm'"),
+    ({'external': {'heading_controller': 'python3 h.py'}}, 'campaign c.external: needs mode: graph'),
+    ({'keep_bags': True}, 'campaign c.keep_bags: needs mode: graph'),
+    ({'mode': 'graph', 'external': {'heading_controller': ' '}},
+     'campaign c.external.heading_controller: must be a command line (one string, or a non-empty list of strings)'),
+    ({'mode': 'graph', 'external': {'heading_controller': ['python3', 3]}},
+     'campaign c.external.heading_controller: must be a command line'),
+    ({'mode': 'graph', 'keep_bags': 'yes'}, "campaign c.keep_bags: must be true or false, got 'yes'"),
 ])
 def test_spec_errors(changes: dict[str, Any], message: str) -> None:
     with pytest.raises(ConfigError, match='^' + re.escape(message)):
