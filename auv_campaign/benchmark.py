@@ -166,7 +166,8 @@ def benchmark_report(out: Path, suite: Suite, kind: str, command: str, builtin: 
     """Write ``<out>/benchmark.md``; return its path and the table's lines."""
     table = comparison(builtin, own, kind, headline)
     lines = [f'# Benchmark {suite.name}: your {kind} beside the built-in one', '',
-             f'Yours: `{command}` (graph runs, `{OWN}/`); the built-in: the scenarios\' own nodes '
+             f'Suite: `{suite.source or suite.name}`. Yours: `{command}` (graph runs, `{OWN}/`); the built-in: '
+             'the scenarios\' own nodes '
              f'(headless runs, `{BUILTIN}/`); the same scenarios, seas and seeds. Cells: median / 95th percentile / '
              'max across seeds.', '', *table, '',
              f'Each campaign\'s report: [{BUILTIN}/campaign.md]({BUILTIN}/campaign.md), '

@@ -46,7 +46,7 @@ from auv_ros.process import LauncherWatch
 #: group: ``launcher.stop_processes``) before it is killed
 KILL_S = 45.0
 #: what the launcher's child prints of its result (``auv_sim.launcher.RunResult``)
-RESULT_FIELDS = ('ok', 'reason', 'sim_time', 'wall_time', 'mission', 'signal', 'domain')
+RESULT_FIELDS = ('ok', 'reason', 'sim_time')
 
 
 @dataclass(frozen=True)

@@ -39,8 +39,9 @@ def test_the_example_node_beside_the_built_in(tmp_path: Path) -> None:
     out = tmp_path / 'out'
     command = f'{sys.executable} {ROOT / "examples" / "pd_heading_controller.py"}'
     run = subprocess.run([sys.executable, '-m', 'auv_sim.cli', 'benchmark',
-                          '--external', f'heading_controller={command}', '--suite', str(suite), '--seeds', '1', '--workers', '1', '--out', str(out), '--keep-bags',
-                          '--quiet'], capture_output=True, text=True, timeout=500, check=False)
+                          '--external', f'heading_controller={command}', '--suite', str(suite), '--seeds', '1',
+                          '--workers', '1', '--out', str(out), '--keep-bags', '--quiet'],
+                         capture_output=True, text=True, timeout=500, check=False)
     assert run.returncode == 0, run.stdout + run.stderr
     table = [_cells(line) for line in run.stdout.splitlines() if line.startswith('| gao2012_s_route / current |')]
     assert [row[1] for row in table] == ['built-in (gao2012_heading_smc)', 'yours']
