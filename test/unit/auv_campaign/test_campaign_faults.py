@@ -31,6 +31,9 @@ from auv_campaign.spec import load_spec
 
 pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
 TRIALS = 20
+#: sim s of each raced run: long enough (the turning circle's time limit) that the two campaigns, started together,
+#: overlap on the machine however their start-ups differ
+RACE_S = 400.0
 
 
 def _spec(tmp_path: Path, count: int, duration: float = 3.0, name: str = 'faults') -> Path:
@@ -157,7 +160,7 @@ def scheduler() -> Iterator[str]:
 
 
 def test_two_campaigns_racing_on_one_out(tmp_path: Path, scheduler: str) -> None:
-    spec = _spec(tmp_path, 2)
+    spec = _spec(tmp_path, 2, duration=RACE_S)
     expected = sorted(r.run_id for r in expand(load_spec(str(spec))))
     refused = 0
     for trial in range(TRIALS):
