@@ -18,7 +18,8 @@ headline: [cte_rms_long, cte_max_long, heading_error_rms_deg, mission_time, satu
 
 The benchmark is two campaigns of the same runs (``auv_campaign.engine``), each with its
 Parquet results and report (``auv_campaign.report``) in a directory of ``--out``: ``builtin/``,
-the scenarios' own nodes flown headless (headless and lockstep graph runs fly the same
+the scenarios' own nodes and every other built-in law that fits the plane and the vehicle
+(``auv_campaign.spec.cross_variants``) flown headless (headless and lockstep graph runs fly the same
 trajectories: ``test/scenarios/test_regression.py`` pins both to the same fixtures, and a
 headless run costs a few seconds where a graph run costs a minute), and ``own/``, ``mode:
 graph`` with the node of one's own started from its command in every run (``external``).
@@ -28,6 +29,7 @@ one named after the plane it controls (``heading_controller`` → ``heading``).
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,7 +39,6 @@ from auv_campaign.errors import SpecError
 from auv_campaign.metrics import METRICS
 from auv_campaign.report import Group, stats_cell
 from auv_campaign.spec import DEFAULT_HEADLINE, CampaignSpec, parse_spec
-from auv_campaign.worker import EXTERNAL
 from auv_config.errors import ConfigError
 from auv_config.external import OWNER
 from auv_config.fields import Fields, shown
@@ -130,7 +131,10 @@ def benchmark_specs(suite: Suite, kind: str, command: str, seeds: int | None,
                         f'got {seeds}')
     common = {**suite.campaign, 'seeds': list(suite.seeds[:seeds])}
     where = f'suite {suite.name}'
-    builtin = parse_spec({**common, 'name': f'{suite.name}-{BUILTIN}'}, where)
+    plane = KINDS[kind].plane
+    crossed = parse_spec({**common, 'name': f'{suite.name}-{BUILTIN}', 'cross': True}, where)
+    builtin = dataclasses.replace(crossed, variants=tuple(
+        v for v in crossed.variants if v.swap is None or v.swap[0] == plane))
     try:
         own = parse_spec({**common, 'name': f'{suite.name}-{OWN}', 'mode': 'graph', 'external': {kind: command},
                           'keep_bags': keep_bags}, where)
@@ -142,18 +146,23 @@ def benchmark_specs(suite: Suite, kind: str, command: str, seeds: int | None,
 def comparison(builtin: Sequence[Mapping[str, Any]], own: Sequence[Mapping[str, Any]], kind: str,
                headline: Sequence[str]) -> list[str]:
     """Markdown lines of the side-by-side table: per scenario × sea (in the built-in rows' order)
-    a row of the built-in node (named by its controller type) and one of one's own, each with how
-    many of its runs completed and, per headline metric, median / 95th percentile / max across seeds."""
+    a row of each built-in law of the plane (named by its controller type, the scenario's own
+    first) and one of one's own, each with how many of its runs completed and, per headline
+    metric, median / 95th percentile / max across seeds."""
     plane = KINDS[kind].plane
     keys = list(dict.fromkeys((r['scenario'], r['sea']) for r in [*builtin, *own]))
     lines = ['| scenario / sea | node | complete | ' + ' | '.join(
                  f'{m}{f" ({METRICS[m].unit})" if METRICS[m].unit else ""}' for m in headline) + ' |',
              '|---|---|---|' + '---|' * len(headline)]
     for scenario, sea in keys:
-        for who, rows in (('built-in', builtin), ('yours', own)):
-            runs = tuple(r for r in rows if (r['scenario'], r['sea']) == (scenario, sea))
-            types = sorted({str(r.get(f'{plane}_controller') or '') for r in runs} - {'', EXTERNAL})
-            name = f'{who} ({", ".join(types)})' if types else who
+        here = [r for r in builtin if (r['scenario'], r['sea']) == (scenario, sea)]
+        laws = dict.fromkeys(str(r.get(f'{plane}_controller') or '')   # the scenario's own (no swap) first
+                             for r in sorted(here, key=lambda r: bool(r.get('swap'))))
+        groups = [(f'built-in ({law})' if law else 'built-in', tuple(r for r in here
+                                                                     if str(r.get(f'{plane}_controller') or '') == law))
+                  for law in laws]
+        groups.append(('yours', tuple(r for r in own if (r['scenario'], r['sea']) == (scenario, sea))))
+        for name, runs in groups:
             group = Group(scenario, '', sea, runs)
             done = sum(r.get('outcome') == 'complete' for r in runs)
             lines.append(f'| {group.label} | {name} | {done}/{len(runs)} | '
@@ -167,9 +176,9 @@ def benchmark_report(out: Path, suite: Suite, kind: str, command: str, builtin: 
     table = comparison(builtin, own, kind, headline)
     lines = [f'# Benchmark {suite.name}: your {kind} beside the built-in one', '',
              f'Suite: `{suite.source or suite.name}`. Yours: `{command}` (graph runs, `{OWN}/`); the built-in: '
-             'the scenarios\' own nodes '
-             f'(headless runs, `{BUILTIN}/`); the same scenarios, seas and seeds. Cells: median / 95th percentile / '
-             'max across seeds.', '', *table, '',
+             f'the scenarios\' own {kind} and every other built-in law that fits the vehicle (headless runs, '
+             f'`{BUILTIN}/`); the same scenarios, seas and seeds. Cells: median / 95th percentile / max across seeds.',
+             '', *table, '',
              f'Each campaign\'s report: [{BUILTIN}/campaign.md]({BUILTIN}/campaign.md), '
              f'[{OWN}/campaign.md]({OWN}/campaign.md).', '']
     path = out / 'benchmark.md'

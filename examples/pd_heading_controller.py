@@ -98,9 +98,14 @@ class PdHeading(Node):
                 for older in [s for s in pending if s < stamp]:
                     del pending[older]
 
+
 def main() -> None:
     rclpy.init()
-    node = PdHeading()
+    spin(PdHeading())
+
+
+def spin(node: Node) -> None:
+    """Spin ``node`` until the launcher stops it (SIGINT or SIGTERM), then tidy up."""
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):

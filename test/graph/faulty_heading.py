@@ -14,7 +14,6 @@ from __future__ import annotations
 import importlib.util
 import sys
 from pathlib import Path
-from typing import Any
 
 import rclpy
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -58,15 +57,7 @@ class Faulty(pd.PdHeading):  # type: ignore[name-defined,misc]
 
 def main(argv: list[str]) -> None:
     rclpy.init(args=argv)
-    node: Any = Faulty(argv[1])
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-
+    pd.spin(Faulty(argv[1]))
 
 if __name__ == '__main__':
     main(sys.argv)

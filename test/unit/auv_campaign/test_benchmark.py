@@ -49,8 +49,16 @@ def test_the_two_campaigns_fly_the_same_runs_one_with_the_node_of_ones_own() -> 
     assert (builtin.name, own.name, builtin.mode, own.mode) == ('s-builtin', 's-own', 'headless', 'graph')
     assert list(builtin.seeds) == list(own.seeds) == [4, 5]
     b, o = list(expand(builtin)), list(expand(own))
-    assert [(r.scenario, r.sea, r.seed) for r in b] == [(r.scenario, r.sea, r.seed) for r in o]
-    assert len(b) == 4
+    assert [(r.scenario, r.sea, r.seed) for r in b if r.swap is None] == [(r.scenario, r.sea, r.seed) for r in o]
+    assert len(o) == 4
+    # beside the scenario's own heading law, every other that fits the AUV-HM1
+    assert sorted({r.swap for r in b} - {None}) == [('heading', 'guo2003_boundary_layer'),
+                                                     ('heading', 'underactuated_smc')]
+    assert len(b) == 12
+    depth = parse_suite({**SUITE, 'kind': 'depth_controller', 'scenarios': ['gao2012_z_depth'], 'seas': ['calm']},
+                        'suite d')
+    crossed = benchmark_specs(depth, 'depth_controller', COMMAND, 1)[0]   # the depth laws only
+    assert [v.swap for v in crossed.variants] == [None, ('depth', 'depth_pd')]
     external = f'external.heading_controller={json.dumps(COMMAND)}'
     assert all(external not in r.sets for r in b) and all(external in r.sets and 'duration=30.0' in r.sets for r in o)
     assert spec_hash(own) != spec_hash(benchmark_specs(s, 'heading_controller', 'python3 other.py', 2)[1])
@@ -77,13 +85,14 @@ def test_the_mode_and_nodes_are_part_of_what_a_spec_flies_its_bags_kept_are_not(
     assert headless != graph == kept
 
 
-def _row(sea: str, seed: int, who: str, cte: float, outcome: str = 'complete') -> dict[str, Any]:
+def _row(sea: str, seed: int, who: str, cte: float, outcome: str = 'complete', swap: str = '') -> dict[str, Any]:
     return {'scenario': 'gao2012_s_route', 'sea': sea, 'seed': seed, 'outcome': outcome, 'heading_controller': who,
-            'cte_rms': cte, 'saturation_rate': 0.25}
+            'cte_rms': cte, 'saturation_rate': 0.25, 'swap': swap}
 
 
-def test_the_table_sets_the_built_in_rows_beside_ones_own() -> None:
-    builtin = [_row('calm', 1, 'gao2012_heading_smc', 0.1), _row('calm', 2, 'gao2012_heading_smc', 0.3),
+def test_the_table_sets_each_built_in_law_beside_ones_own_the_scenarios_own_first() -> None:
+    builtin = [_row('calm', 1, 'guo2003_smflc', 0.7, swap='heading:guo2003_smflc'),
+               _row('calm', 1, 'gao2012_heading_smc', 0.1), _row('calm', 2, 'gao2012_heading_smc', 0.3),
                _row('waves', 1, 'gao2012_heading_smc', 0.5)]
     own = [_row('calm', 1, 'external', 1.0), _row('calm', 2, 'external', math.nan, 'failed'),
            _row('waves', 1, 'external', 2.0, 'aborted')]
@@ -91,6 +100,7 @@ def test_the_table_sets_the_built_in_rows_beside_ones_own() -> None:
     assert lines[0] == '| scenario / sea | node | complete | cte_rms (m) | saturation_rate |'
     assert lines[2:] == [
         '| gao2012_s_route / calm | built-in (gao2012_heading_smc) | 2/2 | 0.2 / 0.29 / 0.3 | 25.0% / 25.0% / 25.0% |',
+        '| gao2012_s_route / calm | built-in (guo2003_smflc) | 1/1 | 0.7 / 0.7 / 0.7 | 25.0% / 25.0% / 25.0% |',
         '| gao2012_s_route / calm | yours | 1/2 | 1 / 1 / 1 | 25.0% / 25.0% / 25.0% |',
         '| gao2012_s_route / waves | built-in (gao2012_heading_smc) | 1/1 | 0.5 / 0.5 / 0.5 | 25.0% / 25.0% / 25.0% |',
         '| gao2012_s_route / waves | yours | 0/1 | 2 / 2 / 2 | 25.0% / 25.0% / 25.0% |',
