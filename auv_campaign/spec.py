@@ -190,7 +190,7 @@ def _model_error(f: Fields) -> ModelErrorDraw | None:
 
 def _metric_names(f: Fields, key: str, values: Sequence[Any]) -> tuple[str, ...]:
     for v in values:
-        if v not in METRICS:
+        if not isinstance(v, str) or v not in METRICS:
             raise f.error(key, f'unknown metric {shown(v)}; known: {", ".join(METRICS)}')
     return tuple(values)
 

@@ -44,10 +44,12 @@ def test_the_example_node_beside_the_built_in(tmp_path: Path) -> None:
                          capture_output=True, text=True, timeout=500, check=False)
     assert run.returncode == 0, run.stdout + run.stderr
     table = [_cells(line) for line in run.stdout.splitlines() if line.startswith('| gao2012_s_route / current |')]
-    assert [row[1] for row in table] == ['built-in (gao2012_heading_smc)', 'yours']
-    assert [row[2] for row in table] == ['0/1', '0/1']          # both cut short at 60 s: aborted, not failed
+    assert [row[1] for row in table] == ['built-in (gao2012_heading_smc)', 'built-in (guo2003_smflc)',
+                                         'built-in (guo2003_boundary_layer)', 'yours']
+    assert [row[2] for row in table] == ['0/1'] * 4          # all cut short at 60 s: aborted, not failed
     assert all(line in (out / 'benchmark.md').read_text() for line in run.stdout.splitlines() if line.startswith('|'))
     builtin, own = (pq.read_table(out / where / 'results.parquet').to_pylist() for where in ('builtin', 'own'))
+    builtin = [r for r in builtin if not r['swap']]   # the scenario's own law (the others: the table's rows 2, 3)
     assert (len(builtin), len(own)) == (1, 1)
     assert [(r['seed'], r['outcome'], r['heading_controller']) for r in (*builtin, *own)] == [
         (3, 'aborted', 'gao2012_heading_smc'), (3, 'aborted', 'external')]
@@ -66,7 +68,7 @@ def test_the_example_node_beside_the_built_in(tmp_path: Path) -> None:
         'mission_time': metrics['route']['mission_time_s'],
         'saturation_rate': max(j['rate_fraction'] for j in metrics['actuators'].values()),
     }
-    yours = dict(zip(HEADLINE, table[1][3:], strict=True))
+    yours = dict(zip(HEADLINE, table[-1][3:], strict=True))
     for metric, value in expected.items():
         assert own[0][metric] == pytest.approx(value, rel=1e-9, abs=1e-12), metric
         assert _median(yours[metric]) == pytest.approx(value, rel=5e-3, abs=5e-4), metric

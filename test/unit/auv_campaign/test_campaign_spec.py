@@ -32,6 +32,7 @@ def spec(**changes: Any) -> Any:
     ({'seeds': [1, -2]}, 'campaign c.seeds[1].seed: must be an integer in [0, 4294967295], got -2'),
     ({'scenarios': []}, 'campaign c.scenarios: must be a non-empty list of scenario names or files, got []'),
     ({'headline': ['cte']}, "campaign c.headline: unknown metric 'cte'; known: mission_time"),
+    ({'headline': [[], 'mission_time']}, "campaign c.headline: unknown metric []; known: mission_time"),
     ({'thresholds': {'cte_rms_long': 'low'}}, "campaign c.thresholds.cte_rms_long: must be a finite number"),
     ({'grid': {'heading.lam': 0.1}}, 'campaign c.grid.heading.lam: must be a non-empty list of values, got 0.1'),
     ({'grid': {'hull.lam': [1]}}, 'campaign c.grid.hull.lam: is not a scenario field'),
