@@ -173,16 +173,24 @@ def waiting_report(waiting_for: Iterable[str], nodes: Sequence[str], spec: Graph
     return tuple(f'waiting for {k}: {lacking(k, nodes, spec, view)}' for k in sorted(waiting_for))
 
 
+#: the node name the ROS graph gives an endpoint before discovery has told its node's name
+DDS_UNKNOWN_NAME = '_NODE_NAME_UNKNOWN_'
+#: how ``excess_publishers`` names such an endpoint's node
+UNNAMED = 'a node not named yet'
+
+
 def excess_publishers(nodes: Sequence[str], spec: GraphSpec, view: GraphView) -> tuple[str, ...]:
     """One line per topic with more publishers in ``view`` than the kinds of ``nodes`` have
     (each counted with every topic of its kind, optional ones included): ``/control/command:
     4 publishers (depth_controller, heading_controller, heading_controller, speed_controller),
-    the graph has 3``. None for a graph whose every kind runs once."""
+    the graph has 3``; a node whose name discovery has not told yet is ``UNNAMED``. None for a
+    graph whose every kind runs once."""
     lines = []
     for topic, names in view.publishers.items():
         have = sum(topic in endpoints(n, spec).publishes for n in nodes if n != RECORDER)
         if len(names) > have:
-            lines.append(f'{topic}: {len(names)} publishers ({", ".join(sorted(names))}), the graph has {have}')
+            named = sorted(UNNAMED if n == DDS_UNKNOWN_NAME else n for n in names)
+            lines.append(f'{topic}: {len(names)} publishers ({", ".join(named)}), the graph has {have}')
     return tuple(lines)
 
 

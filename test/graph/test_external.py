@@ -18,6 +18,7 @@ from launch_helpers import bag_truth
 from repo_paths import ROOT
 
 from auv_analysis.report import analyze_bag, compare_bags
+from auv_ros.graph import UNNAMED
 
 pytestmark = pytest.mark.graph
 
@@ -137,7 +138,9 @@ def test_the_projects_node_beside_ones_own_of_its_kind_is_refused(tmp_path: Path
                 proc.terminate()
                 proc.wait(timeout=30)
     assert run.returncode == 1, rest
-    assert ('result      : FAILED (plant stopped: refused to start, a node kind started twice? /control/command: '
-            '3 publishers (depth_controller, heading_controller, heading_controller), the graph has 2; '
-            '/control/heading/state: 2 publishers (heading_controller, heading_controller), the graph has 1 (a node '
-            "of your own takes the place of the project's with external: KIND, or --external KIND))\n") in rest, rest
+    # the outside node's name, if discovery has not told it yet when the plant looks: UNNAMED
+    assert any(('result      : FAILED (plant stopped: refused to start, a node kind started twice? /control/command: '
+                f'3 publishers ({", ".join(sorted(["depth_controller", "heading_controller", own]))}), the graph has '
+                f'2; /control/heading/state: 2 publishers ({", ".join(sorted(["heading_controller", own]))}), the '
+                "graph has 1 (a node of your own takes the place of the project's with external: KIND, or --external "
+                'KIND))\n') in rest for own in ('heading_controller', UNNAMED)), rest

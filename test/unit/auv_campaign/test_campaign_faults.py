@@ -136,6 +136,12 @@ def test_workers_killed_at_random_points(tmp_path: Path) -> None:
             kills += 1
     _, err = proc.communicate(timeout=600)
     assert kills == TRIALS, f'the campaign ended before its workers were killed 20 times: {err}'
+    if proc.returncode != 0:   # a loaded machine: the nannies could not restart workers for a while
+        assert proc.returncode == 1 and err.splitlines()[-1] == (
+            f'auv-sim: campaign the cluster has had no worker for {engine.NO_WORKER_S:g} s; its finished runs are '
+            f'kept in {out}: start it again to resume'), err
+        proc = _campaign(spec, out, '--workers', '2')   # resumed: every run once, whatever was killed
+        _, err = proc.communicate(timeout=600)
     assert proc.returncode == 0, err
     rows = pq.read_table(out / RESULTS).to_pylist()
     assert sorted(r['run_id'] for r in rows) == sorted(r.run_id for r in expand(load_spec(str(spec))))

@@ -102,3 +102,7 @@ def test_a_kind_started_twice_is_seen_as_excess_publishers() -> None:
                           view.subscribers)
     assert g.excess_publishers(NODES, SPEC, doubled) == (
         '/control/command: 2 publishers (heading_controller, my_heading), the graph has 1',)
+    unnamed = g.GraphView(view.nodes, {**view.publishers, '/control/command': ('heading_controller',
+                                                                               g.DDS_UNKNOWN_NAME)}, view.subscribers)
+    assert g.excess_publishers(NODES, SPEC, unnamed) == (
+        '/control/command: 2 publishers (a node not named yet, heading_controller), the graph has 1',)
