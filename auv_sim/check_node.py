@@ -140,12 +140,8 @@ class AnswerLog:
     joint_faults: list[str] = field(default_factory=list)
 
 
-def _ns(stamp: Any) -> int:
-    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
-
-
 def _seconds(ns: int) -> str:
-    return f'{ns // 1_000_000_000}.{ns % 1_000_000_000:09d} s'
+    return f'{ns // mp.NS}.{ns % mp.NS:09d} s'
 
 
 def _messages(bag: Path, topics: set[str]) -> Iterator[tuple[str, Any]]:
@@ -166,7 +162,7 @@ def answer_log(bag: Path, kind: str, scenario: Scenario) -> AnswerLog:
     mine = tuple(driven.get(plane, ())) if plane is not None else ()
     for name, msg in _messages(bag, {tp.CLOCK.name, topic}):
         if name == tp.CLOCK.name:
-            log.steps.append(_ns(msg.clock))
+            log.steps.append(mp.to_ns(msg.clock))
             continue
         if not hasattr(msg, 'header'):   # a MarkerArray: no stamp of its own to judge
             continue
@@ -180,7 +176,7 @@ def answer_log(bag: Path, kind: str, scenario: Scenario) -> AnswerLog:
             elif not len(msg.position) == len(msg.velocity) == len(msg.effort) == len(names):
                 log.joint_faults.append('leaves arrays unfilled: position, velocity and effort need one value '
                                         'per name')
-        log.stamps.append(_ns(msg.header.stamp))
+        log.stamps.append(mp.to_ns(msg.header.stamp))
     return log
 
 
