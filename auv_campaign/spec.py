@@ -352,8 +352,16 @@ def spec_hash(spec: CampaignSpec) -> str:
             'wall_budget': spec.wall_budget, 'duration': spec.duration}
     if spec.mode != 'headless':   # a headless spec's hash is what it was before graph campaigns
         what.update(mode=spec.mode, external={k: list(c) if isinstance(c, tuple) else c
-                                              for k, c in spec.external.items()})
+                                              for k, c in spec.external.items()},
+                    external_files=_command_files(spec))
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()
+
+
+def _command_files(spec: CampaignSpec) -> dict[str, str]:
+    """The SHA-256 of each file an external command names (its script, say): a node edited since
+    the results were flown is another campaign, never resumed with the old node's runs."""
+    named = (Path(arg) for command in spec.external.values() if command for arg in command)
+    return {str(path): hashlib.sha256(path.read_bytes()).hexdigest() for path in named if is_file(path)}
 
 
 def load_spec(name_or_path: str) -> CampaignSpec:

@@ -109,7 +109,9 @@ def _parser() -> argparse.ArgumentParser:
     ben.add_argument('--workers', metavar='N', help='runs at once, each in its own ROS domain '
                                                     '(default and most: one per core)')
     ben.add_argument('--out', help='results directory (default runs/benchmarks/<suite>-<kind>/); started again '
-                                   'there with the same arguments, a benchmark skips the runs it holds')
+                                   'there, a benchmark skips the runs it holds of the same suite and the same '
+                                   'node (the files its command names unchanged) and moves others to '
+                                   'OUT/builtin|own/previous-<time>/')
     ben.add_argument('--keep-bags', action='store_true', help='keep the bag of each of your runs '
                                                               '(OUT/own/bags/<run_id>/, for auv-sim analyze)')
     ben.add_argument('--quiet', action='store_true', help='no progress bar')
@@ -200,7 +202,8 @@ def _benchmark(args: argparse.Namespace) -> int:
     out = out or Path('runs') / 'benchmarks' / f'{suite.name}-{kind}'
     rows = []
     for spec, where in ((builtin, BUILTIN), (own, OWN)):
-        stopped, results = _fly_campaign(spec, out / where, None, workers, args.quiet, False)
+        # new: the results of another suite or of an edited node move aside; the same ones resume
+        stopped, results = _fly_campaign(spec, out / where, None, workers, args.quiet, True)
         if stopped is not None:
             return stopped
         if status := _campaign_report(results, None, 'png'):

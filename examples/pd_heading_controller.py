@@ -29,6 +29,7 @@ import math
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
@@ -105,9 +106,15 @@ def main() -> None:
 
 
 def spin(node: Node) -> None:
-    """Spin ``node`` until the launcher stops it (SIGINT or SIGTERM), then tidy up."""
+    """Spin ``node`` until the launcher stops it (SIGINT or SIGTERM), then tidy up. rclpy's
+    EventsExecutor costs less than half the CPU of the default executor per message (0.5 against
+    1.2 ms a step of the S-route here); it is driven by ``spin_once`` because its ``spin()`` in
+    rclpy Jazzy stopped taking this node's messages after a few steps."""
+    executor = EventsExecutor()
+    executor.add_node(node)
     try:
-        rclpy.spin(node)
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:
