@@ -39,6 +39,7 @@ import hashlib
 import itertools
 import json
 import math
+import shlex
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -360,7 +361,8 @@ def spec_hash(spec: CampaignSpec) -> str:
 def _command_files(spec: CampaignSpec) -> dict[str, str]:
     """The SHA-256 of each file an external command names (its script, say): a node edited since
     the results were flown is another campaign, never resumed with the old node's runs."""
-    named = (Path(arg) for command in spec.external.values() if command for arg in command)
+    argvs = (shlex.split(c) if isinstance(c, str) else c for c in spec.external.values())
+    named = (Path(arg) for argv in argvs for arg in argv)
     return {str(path): hashlib.sha256(path.read_bytes()).hexdigest() for path in named if is_file(path)}
 
 

@@ -152,3 +152,16 @@ def test_a_suite_file_of_ones_own(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert main(['benchmark', '--external', 'depth_controller=x', '--suite', str(path)]) == 2
     assert capsys.readouterr().err == ('auv-sim: --external depth_controller: suite s benchmarks a heading_controller '
                                        'node; give --external heading_controller=COMMAND or another --suite\n')
+
+
+def test_a_node_edited_since_its_runs_is_another_campaign(tmp_path: Path) -> None:
+    """The files an external command names are part of what the campaign flies: the own side of
+    a benchmark is flown afresh once the node's script changes, and resumed while it does not."""
+    script = tmp_path / 'my_heading.py'
+    script.write_text('print(1)\n')
+    base = {'name': 'c', 'scenarios': ['guo2003_square'], 'seas': ['calm'], 'seeds': [1], 'mode': 'graph',
+            'external': {'heading_controller': f'python3 {script}'}}
+    before = spec_hash(parse_spec(base, 'c'))
+    assert spec_hash(parse_spec(base, 'c')) == before
+    script.write_text('print(2)\n')
+    assert spec_hash(parse_spec(base, 'c')) != before
