@@ -126,32 +126,58 @@ def _finite(row: Mapping[str, Any], metric: str) -> bool:
     return v is not None and math.isfinite(v)
 
 
+def reason_kind(row: Mapping[str, Any]) -> str:
+    """What kind of end a run that did not complete came to, in a word or two: ``broached`` (the
+    hull out of the water: the scenario's depth, not the controller, failed), ``time spent`` (the
+    mission's duration ran out), ``over budget`` (wall time), or a failed run's error type."""
+    outcome, reason = row.get('outcome'), str(row.get('reason') or '')
+    if outcome == 'over_budget':
+        return 'over budget'
+    if outcome == 'failed':
+        return reason.split(':', 1)[0] or 'failed'
+    return 'broached' if reason.startswith('broached') else 'time spent'
+
+
+def _completion(runs: Sequence[Mapping[str, Any]]) -> str:
+    """`` (k/n complete: broached 3, time spent 2)`` when not every run completed, else ''."""
+    done = sum(r.get('outcome') == 'complete' for r in runs)
+    if done == len(runs):
+        return ''
+    kinds: dict[str, int] = {}
+    for r in runs:
+        if r.get('outcome') != 'complete':
+            kinds[reason_kind(r)] = kinds.get(reason_kind(r), 0) + 1
+    return f' ({done}/{len(runs)} complete: ' + ', '.join(f'{k} {n}' for k, n in sorted(kinds.items(),
+                                                                                    key=lambda kv: -kv[1])) + ')'
+
+
 def cross_table(rows: Sequence[Mapping[str, Any]], table: Mapping[str, Sequence[str]],
                 seas: Sequence[str]) -> list[str]:
-    """Markdown lines of the controller × vehicle table. Cells: median / p95 of the plane's metric
-    (the first of its ``table`` list that the row's runs have) across seeds, and how many of the
-    runs completed when not all did."""
-    cells: dict[tuple[str, str, str, str], list[Mapping[str, Any]]] = {}
+    """Markdown lines of the controller × vehicle table: each controller on a vehicle with the
+    guidance it was paired with. Cells: median / p95 of the plane's metric (the first of its
+    ``table`` list that the row's runs have) across seeds, and, when not all of them completed,
+    how many did and what ended the others (``reason_kind``)."""
+    cells: dict[tuple[str, str, str, str, str], list[Mapping[str, Any]]] = {}
     for r in rows:
         planes = [r['swap'].split(':')[0]] if r.get('swap') else [p for p in table if r.get(f'{p}_controller')]
         for plane in planes:
             controller = r['swap'].split(':')[1] if r.get('swap') else r[f'{plane}_controller']
-            cells.setdefault((controller, plane, r.get('vehicle') or '?', r['scenario']), []).append(r)
-    lines = ['| controller (plane) | vehicle | scenario | metric | ' + ' | '.join(seas) + ' |',
-             '|---|---|---|---|' + '---|' * len(seas)]
-    for (controller, plane, vehicle, scenario), runs in sorted(cells.items()):
+            key = (controller, plane, r.get('vehicle') or '?', r['scenario'], r.get('guidance') or '?')
+            cells.setdefault(key, []).append(r)
+    lines = ['| controller (plane) | vehicle | scenario | guidance | metric | ' + ' | '.join(seas) + ' |',
+             '|---|---|---|---|---|' + '---|' * len(seas)]
+    for (controller, plane, vehicle, scenario, guidance), runs in sorted(cells.items()):
         metric = next((m for m in table[plane] if any(_finite(r, m) for r in runs)), table[plane][0])
         out = []
         for sea in seas:
             here = [r for r in runs if r['sea'] == sea]
             v = np.array([r[metric] for r in here if _finite(r, metric)])
-            done = sum(r.get('outcome') == 'complete' for r in here)
             cell = (f'{fmt_value(float(np.median(v)), metric)} / {fmt_value(float(np.percentile(v, 95)), metric)}'
                     if len(v) else '–')
-            out.append(cell + (f' ({done}/{len(here)} complete)' if done < len(here) else ''))
+            out.append(cell + _completion(here))
         unit = METRICS[metric].unit
-        lines.append(f'| {controller} ({plane}) | {vehicle} | {scenario} | {metric}{f" ({unit})" if unit else ""} | '
-                     + ' | '.join(out) + ' |')
+        lines.append(f'| {controller} ({plane}) | {vehicle} | {scenario} | {guidance} | '
+                     f'{metric}{f" ({unit})" if unit else ""} | ' + ' | '.join(out) + ' |')
     return lines
 
 
@@ -240,8 +266,9 @@ def campaign_report(results: Path, out: Path | None = None, fmt: str = 'png') ->
     if spec.get('cross'):
         lines += ['', '## Controller × vehicle', '', 'Cells: median / 95th percentile of the plane\'s metric across '
                   'seeds (of every run that has it: an aborted run counts with what it flew), and how many runs '
-                  'completed where not all did; a row is a controller on a plane of a vehicle, the other planes '
-                  'keep the scenario\'s own.',
+                  'completed where not all did, with what ended the others; a row is a controller on a plane of a '
+                  'vehicle with the guidance it flew, the other planes keep the scenario\'s own. In waves a '
+                  'scenario held shallower than its vehicle\'s operating depth is flown at that depth.',
                   '', *cross_table(rows, spec['table'], spec['seas'])]
     lines += ['', f'## Worst runs (by {headline[0]})', '']
     for g in groups:

@@ -69,5 +69,5 @@ def expand(spec: CampaignSpec) -> Iterator[RunSpec]:
             for point in spec.grid_points():
                 for seed in spec.seeds:
                     factors = model_error_factors(spec.model_error, seed) if spec.model_error is not None else {}
-                    yield RunSpec(variant.scenario, sea, seed, run_sets(spec, variant, point, factors), point,
+                    yield RunSpec(variant.scenario, sea, seed, run_sets(spec, variant, sea, point, factors), point,
                                   factors, variant.swap, spec.wall_budget)

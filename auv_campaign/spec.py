@@ -35,6 +35,7 @@ take part in a campaign, so every kind needs its command.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import itertools
 import json
@@ -299,15 +300,33 @@ def parse_spec(data: Any, where: str) -> CampaignSpec:
     return spec
 
 
-def run_sets(spec: CampaignSpec, variant: Variant, point: Mapping[str, Any],
+def run_sets(spec: CampaignSpec, variant: Variant, sea: str, point: Mapping[str, Any],
              factors: Mapping[str, float]) -> tuple[str, ...]:
-    """The ``--set`` arguments of one run: the variant's swap, the duration cut, the external nodes,
+    """The ``--set`` arguments of one run: the variant's swap, a crossed campaign's dive to the
+    vehicle's operating depth in waves (``submerged_sets``), the duration cut, the external nodes,
     the grid point and the model-error factors."""
     cut = (set_text('duration', spec.duration),) if spec.duration is not None else ()
     external = tuple(set_text(f'external.{k}', list(c) if isinstance(c, tuple) else c)
                      for k, c in spec.external.items())
-    return (*variant.sets, *cut, *external, *(set_text(k, v) for k, v in point.items()),
+    deeper = submerged_sets(variant.scenario, sea) if spec.cross else ()
+    return (*variant.sets, *deeper, *cut, *external, *(set_text(k, v) for k, v in point.items()),
             *(set_text(f'model_error.{c}', f) for c, f in factors.items()))
+
+
+@functools.cache
+def submerged_sets(scenario: str, sea: str) -> tuple[str, ...]:
+    """In a sea with waves, a scenario that holds one depth shallower than its vehicle's operating
+    depth (``VehicleParams.operating_depth``) is flown at that depth instead — the start and the
+    depth reference moved down — so that a cell of the cross table measures the controller, not
+    a hull broaching in the troughs; anything else is flown as it is (no sets)."""
+    base = load_scenario(scenario, sea=sea)
+    depth = base.vehicle.operating_depth
+    north, east, start = base.initial.position
+    profile = base.gnc.depth_profile if base.gnc is not None else None
+    if (base.sea.waves is None or profile is None or start >= depth
+            or any(d != start for d in profile.depths)):
+        return ()
+    return (set_text('initial.position', [north, east, depth]), set_text('guidance.depth_profile', [[0.0, depth]]))
 
 
 def _check_variants(spec: CampaignSpec, where: str) -> None:
@@ -318,7 +337,7 @@ def _check_variants(spec: CampaignSpec, where: str) -> None:
         corners = [{c: 1.0 + sign * spec.model_error.percent / 100.0 for c in spec.model_error.coefficients}
                    for sign in (-1.0, 1.0)]
     for variant, sea, point, corner in itertools.product(spec.variants, spec.seas, spec.grid_points(), corners):
-        sets = run_sets(spec, variant, point, corner)
+        sets = run_sets(spec, variant, sea, point, corner)
         try:
             load_scenario(variant.scenario, sea=sea, seed=spec.seeds[0], sets=sets)
         except ConfigError as exc:

@@ -55,6 +55,7 @@ def execute(run: RunSpec, campaign: str, graph: GraphOptions | None = None) -> d
         scenario = load_scenario(run.scenario, sea=run.sea, seed=run.seed, sets=run.sets)
         gnc = scenario.gnc
         row['vehicle'] = scenario.vehicle.name
+        row['guidance'] = gnc.guidance.type if gnc is not None else ''
         for plane in ('heading', 'depth', 'speed'):
             row[f'{plane}_controller'] = (EXTERNAL if f'{plane}_controller' in scenario.external else
                                           gnc.controllers[plane].type if gnc and plane in gnc.controllers else '')

@@ -31,7 +31,7 @@ from auv_config.fields import DISTANCE_M, Fields, points
 from auv_config.guidance import GUIDANCE
 from auv_config.joints import only_joint_values
 from auv_config.navigators import NAVIGATORS
-from auv_config.registry import BuildContext
+from auv_config.registry import BuildContext, GuidanceEntry
 from auv_control.limiter import SaturationRateLimiter
 from auv_dynamics.plant import InitialState
 from auv_dynamics.sensors import SensorSpec
@@ -40,6 +40,7 @@ from auv_dynamics.world import sensor_every
 from auv_guidance.waypoint_switcher import RouteParams, SwitchParams, SwitchRule, WaypointSwitcher
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Route
+from auv_msgs_py.types import OPTIONAL_REFERENCES
 from auv_pipeline.closed_loop import ClosedLoop, Controller
 from auv_pipeline.command import CommandStage
 from auv_pipeline.mission import MissionStage
@@ -151,6 +152,17 @@ def _controllers(f: Fields, ctx: BuildContext) -> tuple[dict[str, Component], di
     return controllers, driven
 
 
+def _check_references(f: Fields, controllers: Mapping[str, Component], guidance: GuidanceEntry[Any]) -> None:
+    """Every controller's ``needs`` among what the guidance law ``provides``: else one error naming both."""
+    for plane, component in controllers.items():
+        missing = [r for r in CONTROLLERS[component.type].needs if r not in guidance.provides]
+        if missing:
+            gives = ', '.join(guidance.provides) or 'none of them'
+            raise f.sub(plane).error('type', f'{component.type} needs the guidance\'s {", ".join(missing)}, which '
+                                             f'guidance {guidance.name} does not give (of the optional references '
+                                             f'{", ".join(OPTIONAL_REFERENCES)} it gives {gives})')
+
+
 def parse_gnc(f: Fields, vehicle: VehicleParams, initial: InitialState, time_limit: float,
               control_period: float, sensors: tuple[SensorSpec, ...] = ()) -> GncConfig:
     """Validate ``command_source`` of type gnc (``sensors``: the scenario's, which a navigator
@@ -166,6 +178,7 @@ def parse_gnc(f: Fields, vehicle: VehicleParams, initial: InitialState, time_lim
     guidance = GUIDANCE.choose(gf)
     guidance_params = guidance.parse(gf, ctx)
     controllers, driven = _controllers(f.sub('controllers'), ctx)
+    _check_references(f.sub('controllers'), controllers, guidance)
     driven_joints = {j for joints in driven.values() for j in joints}
     undriven = tuple(n for n in vehicle.actuator_names if n not in driven_joints)
     fixed = dict.fromkeys(undriven, 0.0)

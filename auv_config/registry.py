@@ -60,7 +60,8 @@ class GuidanceEntry(Generic[P]):
     the route, if any (the recorder stores it, the analysis measures against it). ``path``: a law
     that tracks a reference in time gives its path over the mission's duration (params, s →
     (N, E) points); its mission is timed (complete when the duration is spent) and that path is
-    its route unless the scenario gives one."""
+    its route unless the scenario gives one. ``provides``: the optional references
+    (``auv_msgs_py.types.OPTIONAL_REFERENCES``) it gives beside the fields every law gives."""
 
     name: str
     parse: Callable[[Fields, BuildContext], P]
@@ -68,6 +69,7 @@ class GuidanceEntry(Generic[P]):
     depth_profile: Callable[[P], DepthProfile | None]
     reads: tuple[str, ...] = ('estimate', 'leg')
     path: Callable[[P, float], list[tuple[float, float]]] | None = None
+    provides: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -75,7 +77,9 @@ class ControllerEntry(Generic[P]):
     """A controller ``law(estimate, reference) -> ControlOutput`` for one of ``planes``, driving
     ``drives(params, context)`` joints; ``diagnostics`` if it publishes a sliding surface;
     ``design``: its design as JSON-ready data (gains, bounds, the model it was designed on) for
-    the recorder's metadata, so that a bag's analysis can redraw the design figures."""
+    the recorder's metadata, so that a bag's analysis can redraw the design figures; ``needs``:
+    the optional references of the guidance (``auv_msgs_py.types.OPTIONAL_REFERENCES``) it cannot
+    fly without (a scenario pairing it with a guidance law that does not give them is refused)."""
 
     name: str
     planes: tuple[str, ...]
@@ -85,6 +89,7 @@ class ControllerEntry(Generic[P]):
     reads: tuple[str, ...] | Callable[[P], tuple[str, ...]] = ('estimate', 'guidance')
     diagnostics: bool = False
     design: Callable[[P], Mapping[str, Any]] | None = None
+    needs: tuple[str, ...] = ()
 
     def inputs(self, params: P) -> tuple[str, ...]:
         """What the law of ``params`` reads (``reads``, or what it gives for these parameters)."""

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from auv_config.errors import ConfigError
-from auv_config.fields import Fields, shown
+from auv_config.fields import DEPTH_M, Fields, shown
 from auv_config.files import config_dir, is_file, read_yaml
 from auv_config.sensors import parse_vehicle_sensors
 from auv_dynamics.models import MODELS, ModelClass
@@ -196,14 +196,15 @@ def parse_vehicle(data: Any, where: str) -> VehicleParams:
     """Validate a vehicle mapping (see config/vehicles/)."""
     f = Fields(data, where)
     model = MODELS[f.string('model', choices=MODELS)]
-    f.only(('name', 'model', 'rigid_body', 'actuators', 'sensors', *model.required_data, *model.optional_data))
+    f.only(('name', 'model', 'operating_depth', 'rigid_body', 'actuators', 'sensors', *model.required_data,
+            *model.optional_data))
     acf = f.sub('actuators')
     acf.only(name for name, _, _ in model.actuators)
     actuators = tuple(_actuator(name, kind, quantity, acf.sub(name)) for name, kind, quantity in model.actuators)
     data_sections = _data(f, model)
     preset, sensors = parse_vehicle_sensors(f.sub('sensors', {}))
     params = VehicleParams(f.string('name'), model.name, _rigid_body(f.sub('rigid_body')), actuators,
-                           sensors, data_sections, preset)
+                           sensors, data_sections, preset, f.number('operating_depth', 0.0, low=0.0, high=DEPTH_M))
     check_dynamics(params, model, where)
     return params
 

@@ -1,12 +1,14 @@
 """Heading laws of Guo, Chiu & Huang 2003 that command a yaw moment: the sliding-mode fuzzy
 controller (``auv_control.smflc``, eqs. (4)-(14)) and the crisp boundary-layer sliding-mode law
-(20) it approximates. Both steer to the guidance's desired heading ψ_d with ψ̇_d = 0 (the LOS
-heading of eq. (3) changes only at a waypoint switch), and hand the moment to an allocation
+(20) it approximates. Both steer to the guidance's desired heading ψ_d with its rate ψ̇_d where
+the guidance gives one, else ψ̇_d = 0 (as the paper: the LOS heading of its eq. (3) changes only at
+a waypoint switch), and hand the moment to an allocation
 (``auv_control.yaw_allocation``: a rudder, or two thrusters).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -18,8 +20,8 @@ from auv_msgs_py.types import GuidanceOutput, SlidingState
 #: the entries of the 6-DOF view read each step, as plain ints (an exact int indexes fastest)
 _R, _YAW = map(int, (View.R, View.YAW))
 
-#: yaw moment (N·m) and the estimate → joint commands
-Allocation = Callable[[float, Sequence[float]], dict[str, float]]
+#: yaw moment (N·m), the estimate and the desired speed (m/s, NaN: none) → joint commands
+Allocation = Callable[[float, Sequence[float], float], dict[str, float]]
 
 
 @dataclass(frozen=True)
@@ -54,8 +56,10 @@ class _MomentHeading:
         raise NotImplementedError
 
     def __call__(self, x: Sequence[float], guidance: GuidanceOutput) -> ControlOutput:
-        se = sliding_error(x[_YAW], guidance.desired_heading, x[_R], 0.0, self.lam)
-        return ControlOutput(self.allocation(self.moment(se), x), SlidingState(se, self.layer, 0.0, True))
+        rate = guidance.desired_heading_rate
+        se = sliding_error(x[_YAW], guidance.desired_heading, x[_R], 0.0 if math.isnan(rate) else rate, self.lam)
+        return ControlOutput(self.allocation(self.moment(se), x, guidance.desired_speed),
+                             SlidingState(se, self.layer, 0.0, True))
 
 
 class SmflcHeading(_MomentHeading):

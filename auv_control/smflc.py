@@ -214,6 +214,12 @@ class DesignModel:
         return self.inertia / (1.0 - lam) * lam / (1.0 - lam) * self.g_psi / self.g_u
 
 
+def balanced_g_psi(slope: float, inertia: float, lam: float, g_u: float) -> float:
+    """The smallest G_ψ (rad) for which a map of slope ``slope`` at the origin meets the balance
+    bound (23) with G_u (N·m) on inertia I (kg·m²): G_ψ = s₀ G_u (1 - λ)² / (I λ)."""
+    return slope * g_u * (1.0 - lam) ** 2 / (inertia * lam)
+
+
 @dataclass(frozen=True)
 class DesignCheck:
     """The controller's slope at the origin against (23), and its gain against (21).

@@ -6,7 +6,8 @@ whose output is a moment (Guo et al. 2003's u of eq. (1)).
 * ``DifferentialThrust``: two thrusters at ±l from the centre line, τ_X = T_p + T_s and
   τ_N = l (T_p - T_s) → T_p,s = τ_X/2 ± τ_N/(2l) (Guo's AUV-HM1), with the common thrust τ_X
   from a speed law: the drag of the cruise speed U_c plus a proportional term on the measured
-  surge speed, τ_X = d_u U_c|U_c| + k_u (U_c - u) (Guo holds 0.8 m/s and does not say how).
+  surge speed, τ_X = d_u U_c|U_c| + k_u (U_c - u) (Guo holds 0.8 m/s and does not say how; a
+  guidance that gives a desired speed, as the trajectory's, sets U_c).
   Given the thrusters' limits it gives the yaw moment priority (Fossen 2021 §11.2.3, allocation
   with saturation): the difference T_p - T_s is kept up to what the limits allow and the common
   thrust gives way, instead of one thruster clipping and the moment with it — on a finless,
@@ -15,6 +16,7 @@ whose output is a moment (Guo et al. 2003's u of eq. (1)).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -36,8 +38,9 @@ class RudderAllocation:
     def joints(self) -> tuple[str, ...]:
         return (self.derivatives.joint,)
 
-    def __call__(self, moment: float, x: Sequence[float]) -> dict[str, float]:
-        """The rudder angle (rad) that makes the yaw moment ``moment`` (N·m) (the estimate x unused)."""
+    def __call__(self, moment: float, x: Sequence[float], speed: float = math.nan) -> dict[str, float]:
+        """The rudder angle (rad) that makes the yaw moment ``moment`` (N·m) (the estimate x and
+        the desired speed unused: the propeller is another plane's)."""
         return {self.derivatives.joint: moment / (self.derivatives.n_delta * self.design_speed**2)}
 
 
@@ -56,9 +59,10 @@ class DifferentialThrust:
     def joints(self) -> tuple[str, ...]:
         return self.model.joints
 
-    def surge_force(self, u: float) -> float:
-        """τ_X = d_u U_c|U_c| + k_u (U_c - u), N."""
-        uc = self.cruise_speed
+    def surge_force(self, u: float, speed: float = math.nan) -> float:
+        """τ_X = d_u U_c|U_c| + k_u (U_c - u), N, U_c the desired ``speed`` (m/s) where the
+        guidance gives one, else ``cruise_speed``."""
+        uc = self.cruise_speed if math.isnan(speed) else speed
         return self.model.surge_drag * uc * abs(uc) + self.k_speed * (uc - u)
 
     def thrusts(self, moment: float, surge_force: float) -> dict[str, float]:
@@ -76,6 +80,7 @@ class DifferentialThrust:
         """(τ_X, τ_N) of the two thrusts: the inverse of ``thrusts``."""
         return port + starboard, self.model.arm * (port - starboard)
 
-    def __call__(self, moment: float, x: Sequence[float]) -> dict[str, float]:
-        """The thrusts for ``moment`` at the estimate x (12-state; its surge speed u)."""
-        return self.thrusts(moment, self.surge_force(x[_U]))
+    def __call__(self, moment: float, x: Sequence[float], speed: float = math.nan) -> dict[str, float]:
+        """The thrusts for ``moment`` at the estimate x (12-state; its surge speed u) holding the
+        desired ``speed`` (NaN: the cruise speed)."""
+        return self.thrusts(moment, self.surge_force(x[_U], speed))

@@ -79,7 +79,9 @@ class RigidBody:
 @dataclass(frozen=True)
 class VehicleParams:
     """A vehicle: its model class name, rigid body, actuators, sensors and model-specific data;
-    ``sensor_preset`` names the suite of datasheet error terms its sensors belong to."""
+    ``sensor_preset`` names the suite of datasheet error terms its sensors belong to;
+    ``operating_depth`` (m, 0: none declared) the depth it stays submerged at in the roughest
+    shipped sea, where a campaign that crosses controllers flies it in waves."""
 
     name: str
     model: str
@@ -88,6 +90,7 @@ class VehicleParams:
     sensors: tuple[SensorSpec, ...]
     data: Mapping[str, Mapping[str, float]]
     sensor_preset: str = ''
+    operating_depth: float = 0.0
 
     @property
     def actuator_names(self) -> tuple[str, ...]:

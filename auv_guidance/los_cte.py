@@ -9,8 +9,17 @@ hands out (eq. (31), ``auv_guidance.waypoint_switcher``):
    ``los_enter`` (40° in the paper), back to CTE once it falls below ``los_exit`` — a
    hysteresis band the paper leaves implicit, so that the mode does not chatter at the
    threshold;
-3. in LOS mode the desired heading points at the look-ahead point, eq. (27); in CTE mode it
-   is the segment heading ψ_i (the CTE law steers on e and ψ̃ directly);
+3. in LOS mode the desired heading points at the look-ahead point, eq. (27). In CTE mode the
+   Gao law steers on e and ψ̃ directly (its surface, eq. (22)); the desired heading it also sends
+   is the look-ahead line of sight to the path, so that any heading law flies the same guidance
+   (Fossen 2021 §12.4.2, eqs. (12.77)-(12.79) and the integral form (12.108)-(12.109)):
+
+       ψ_d = ψ_i - atan((e + κ y_int)/Δ_cte),   ẏ_int = Δ_cte e / (Δ_cte² + (e + κ y_int)²)
+
+   with κ = 0 (``integral_gain``) the plain LOS law; κ > 0 the integral LOS that takes out the
+   steady cross-track offset of a current (y_int restarts at each leg). Its rate, from
+   ė = the NED velocity across the path, is ψ̇_d = -Δ (ė + κ ẏ_int) / (Δ² + (e + κ y_int)²);
+   in LOS mode the same with Δ, κ = 0 (the look-ahead point is Δ ahead of the projection);
 4. vertical guidance (§3.2, §4.2): the along-track distance s (the leg's start plus the
    projection on it) and its rate ṡ (the NED velocity on the segment direction)
    give the depth reference D_d(s) and Ḋ_d = D_d'(s) ṡ (``auv_msgs_py.depth_profile``).
@@ -36,21 +45,27 @@ _U, _V, _W, _NORTH, _EAST, _ROLL, _PITCH, _YAW = map(int, (View.U, View.V, View.
 
 @dataclass(frozen=True)
 class GuidanceParams:
-    """LOS hysteresis thresholds (rad), look-ahead distance (m) and the depth profile along
-    the route."""
+    """LOS hysteresis thresholds (rad), the LOS mode's look-ahead distance Δ (m), the depth profile
+    along the route, and the line of sight of the CTE mode's desired heading: its look-ahead
+    Δ_cte (m), integral gain κ (0: none) and the control period (s) the integral steps by."""
 
     depth_profile: DepthProfile
     los_enter: float = math.radians(40.0)
     los_exit: float = math.radians(30.0)
     lookahead: float = 15.0
+    cte_lookahead: float = 15.0
+    integral_gain: float = 0.0
+    period: float = 0.05
 
 
 class LosCteGuidance:
-    """Stateful guidance: the mode."""
+    """Stateful guidance: the mode, and the integral LOS state y_int (m) of the active leg."""
 
     def __init__(self, params: GuidanceParams) -> None:
         self.params = params
         self.mode = Mode.CTE
+        self.integral = 0.0
+        self._leg = -1
 
     def update(self, x: Sequence[float], leg: Leg) -> GuidanceOutput:
         """Guidance for the navigation estimate x̂ = [u v w p q r N E D φ θ ψ] on ``leg``."""
@@ -63,20 +78,29 @@ class LosCteGuidance:
             self.mode = Mode.LOS
         elif self.mode is Mode.LOS and abs(psi_tilde) < p.los_exit:
             self.mode = Mode.CTE
+        if leg.index != self._leg:
+            self._leg, self.integral = leg.index, 0.0
+        e = cross_track_error(pos, seg)
+        e_rate = along_track_speed(x, seg.heading + math.pi / 2.0)
         if self.mode is Mode.LOS:
             ref = los_point(pos, seg, p.lookahead)
             desired = los_heading(pos, ref)
+            rate = -p.lookahead * e_rate / (p.lookahead**2 + e * e)
         else:
             ref = los_point(pos, seg, 0.0)
-            desired = seg.heading
-        return leg_output(x, leg, p.depth_profile, self.mode, desired, ref, psi_tilde)
+            offset = e + p.integral_gain * self.integral
+            integral_rate = p.cte_lookahead * e / (p.cte_lookahead**2 + offset * offset)
+            desired = seg.heading - math.atan(offset / p.cte_lookahead)
+            rate = -p.cte_lookahead * (e_rate + p.integral_gain * integral_rate) / (p.cte_lookahead**2 + offset**2)
+            self.integral += integral_rate * p.period
+        return leg_output(x, leg, p.depth_profile, self.mode, desired, ref, psi_tilde, rate)
 
 
 def leg_output(x: Sequence[float], leg: Leg, profile: DepthProfile, mode: Mode, desired: float, ref: Point,
-               psi_tilde: float) -> GuidanceOutput:
-    """The guidance output on ``leg`` for the estimate x̂ with the desired heading and reference
-    point a law chose: the leg's geometry (cross-track error, distance to go, along-track s) and
-    the depth reference D_d(s), Ḋ_d = D_d'(s) ṡ."""
+               psi_tilde: float, desired_rate: float = math.nan) -> GuidanceOutput:
+    """The guidance output on ``leg`` for the estimate x̂ with the desired heading (and its rate,
+    if the law gives one) and reference point a law chose: the leg's geometry (cross-track error,
+    distance to go, along-track s) and the depth reference D_d(s), Ḋ_d = D_d'(s) ṡ."""
     pos: Point = (x[_NORTH], x[_EAST])
     seg = leg.segment
     to_go = distance_to_go(pos, seg)
@@ -94,6 +118,7 @@ def leg_output(x: Sequence[float], leg: Leg, profile: DepthProfile, mode: Mode, 
         along_track=along,
         depth=depth,
         depth_rate=slope * along_track_speed(x, seg.heading) if slope else 0.0,
+        desired_heading_rate=desired_rate,
     )
 
 

@@ -4,10 +4,17 @@ underactuated-vehicle paper take it (its §2: x_d, y_d and their derivatives; th
 references are a circle, a sinusoid and lines, all ``auv_msgs_py.trajectory.PlanarMotion``).
 
 The output carries p_d, ṗ_d, p̈_d (``reference``, ``reference_velocity``,
-``reference_acceleration``), the reference's course atan2(ė_d, ṅ_d) as the desired heading
-(the vehicle's heading where the reference stands still), the heading error against it, and as
-the cross-track error the distance from the reference point (there is no path to be across).
-The mission is timed: it completes when the trajectory's duration is spent.
+``reference_acceleration``) for a law that tracks the point itself, and, for a law that steers a
+heading and holds a speed, the velocity that closes on the moving point: constant-bearing guidance
+(Fossen 2021 §12.3.3; Breivik & Fossen 2008),
+
+    v_d = ṗ_d + U_a p̃ / √(p̃ᵀp̃ + Δ²),     p̃ = p_d - p,
+
+the target's velocity plus an approach velocity towards it of at most U_a (``approach_speed``),
+smoothed within Δ (``approach_distance``) of it; its course atan2(v_d,E, v_d,N) is the desired
+heading (the vehicle's own where v_d vanishes) and its norm the desired speed. The heading error
+is against that course, and the cross-track error is the distance from the reference point (there
+is no path to be across). The mission is timed: it completes when the trajectory's duration is spent.
 """
 
 from __future__ import annotations
@@ -33,6 +40,8 @@ class TrajectoryParams:
 
     reference: PlanarMotion
     depth_profile: DepthProfile
+    approach_speed: float = 1.0
+    approach_distance: float = 1.0
 
 
 class TrajectoryGuidance:
@@ -43,11 +52,17 @@ class TrajectoryGuidance:
 
     def update(self, x: Sequence[float], leg: Leg, t: float) -> GuidanceOutput:
         """Guidance for the estimate x̂ = [u v w p q r N E D φ θ ψ] at time t (s)."""
-        ref = self.params.reference
+        p = self.params
+        ref = p.reference
         point, velocity = ref.position(t), ref.velocity(t)
-        course = math.atan2(velocity[1], velocity[0]) if math.hypot(*velocity) > 0.0 else x[_YAW]
-        out = leg_output(x, leg, self.params.depth_profile, Mode.TRACK, course, point, wrap_angle(x[_YAW] - course))
-        return replace(out, cross_track_error=math.hypot(x[_NORTH] - point[0], x[_EAST] - point[1]),
+        dn, de = point[0] - x[_NORTH], point[1] - x[_EAST]
+        distance = math.hypot(dn, de)
+        approach = p.approach_speed / math.sqrt(distance * distance + p.approach_distance**2)
+        vn, ve = velocity[0] + approach * dn, velocity[1] + approach * de
+        speed = math.hypot(vn, ve)
+        course = math.atan2(ve, vn) if speed > 0.0 else x[_YAW]
+        out = leg_output(x, leg, p.depth_profile, Mode.TRACK, course, point, wrap_angle(x[_YAW] - course))
+        return replace(out, cross_track_error=distance, desired_speed=speed,
                        reference_velocity=velocity, reference_acceleration=ref.acceleration(t))
 
 

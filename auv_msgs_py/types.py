@@ -9,7 +9,7 @@ imports a core or ROS.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import MISSING, dataclass, field, fields
 from enum import StrEnum
 
 from auv_msgs_py.mission import Point, Segment
@@ -103,7 +103,10 @@ class GuidanceOutput:
 
     waypoint: index i of the active target waypoint (segment i-1 → i); cross_track_error: e, m,
     + to starboard of the path; path_heading: ψ_i, rad NED; heading_error: ψ̃ = ψ + β - ψ_i, rad;
-    desired_heading: ψ_LOS in LOS mode, ψ_i in CTE mode, rad NED; distance_to_go: S_i, m;
+    desired_heading: ψ_d, rad NED, a heading command any heading law can fly as it stands — on a
+    path, a line of sight that steers back to it (ψ_d = ψ_i - atan(e/Δ) and its variants, Fossen
+    2021 §12.4.2), never the bare path heading; desired_heading_rate: ψ̇_d, rad/s, where the law
+    gives it (NaN: take it as 0); distance_to_go: S_i, m;
     reference: the look-ahead point (LOS) or the projection on the path (CTE), NED, m;
     along_track: s, m along the route from its first waypoint; depth: D_d(s), m (down);
     depth_rate: Ḋ_d, m/s; desired_pitch: θ_d, rad (+ nose up), for a law that steers the pitch;
@@ -128,6 +131,12 @@ class GuidanceOutput:
                                                                    'reference_velocity_east'))
     reference_acceleration: Point = field(default=_NAN2, metadata=wire('reference_acceleration_north',
                                                                        'reference_acceleration_east'))
+    desired_heading_rate: float = field(default=math.nan, metadata=wire('desired_heading_rate_ned'))
+
+
+#: the references a guidance law may give or not (NaN where it gives none): what a controller may
+#: need beyond the fields every guidance law gives (``GuidanceEntry.provides``, ``ControllerEntry.needs``)
+OPTIONAL_REFERENCES: tuple[str, ...] = tuple(f.name for f in fields(GuidanceOutput) if f.default is not MISSING)
 
 
 @dataclass(frozen=True)

@@ -4,15 +4,15 @@ only, nothing of auv_gnc imported. Run it in place of the project's node with
 
     auv-sim run gao2012_s_route --external heading_controller='python3 examples/pd_heading_controller.py'
 
-The law: a PD on the heading error to the guidance's desired heading (in cross-track mode, the
-path heading turned towards the path by atan(e / Δ), a line-of-sight term), on the NPS AUV II's
-rudder:  δ = k_p (ψ - ψ_cmd) + k_d r,  saturated to ±δ_max (Fossen 2011, Handbook of Marine Craft
-Hydrodynamics and Motion Control, §12.2: PID heading autopilots; the sign is the hull's: N_δr < 0).
+The law: a PD on the heading error to the guidance's desired heading (a line of sight that steers
+back to the path: every guidance law's desired heading can be flown as it stands), on the NPS
+AUV II's rudder:  δ = k_p (ψ - ψ_d) + k_d r,  saturated to ±δ_max (Fossen 2011, Handbook of Marine
+Craft Hydrodynamics and Motion Control, §12.2: PID heading autopilots; the sign is the hull's:
+N_δr < 0).
 
 The protocol it follows, per step k of the plant:
 * in: /nav/odom (nav_msgs/Odometry, ENU/FLU, REP-103/105) and /guidance/state
-  (diagnostic_msgs/DiagnosticArray: status[0].message is the mode, its values carry
-  desired_heading_ned and cross_track_error), both stamped t_k;
+  (diagnostic_msgs/DiagnosticArray: its values carry desired_heading_ned), both stamped t_k;
 * out: exactly one /control/command (sensor_msgs/JointState) naming the heading plane's joint,
   stamped t_k to the nanosecond (copied from the inputs), with position, velocity and effort filled;
 * readiness: nothing beyond its endpoints (the plant starts once its peers see them, and a settle
@@ -59,7 +59,6 @@ class PdHeading(Node):
         super().__init__(KIND)
         self.kp = self.declare_parameter('kp', 1.0).value
         self.kd = self.declare_parameter('kd', 2.0).value
-        self.lookahead = self.declare_parameter('lookahead', 10.0).value
         self.delta_max = self.declare_parameter('delta_max', 0.5).value
         self.joint = self.declare_parameter('joint', 'rudder').value
         self.odom: dict[tuple[int, int], Odometry] = {}
@@ -84,13 +83,9 @@ class PdHeading(Node):
     def answer(self) -> None:
         for stamp in sorted(self.odom.keys() & self.guidance.keys()):
             odom, guidance = self.odom.pop(stamp), self.guidance.pop(stamp)
-            status = guidance.status[0]
-            values = {kv.key: kv.value for kv in status.values}
+            values = {kv.key: kv.value for kv in guidance.status[0].values}
             psi, r = heading_ned(odom)
-            psi_cmd = float(values['desired_heading_ned'])
-            if status.message == 'cte':   # steer back to the path along a line of sight
-                psi_cmd -= math.atan2(float(values['cross_track_error']), self.lookahead)
-            delta = self.kp * wrap(psi - psi_cmd) + self.kd * r
+            delta = self.kp * wrap(psi - float(values['desired_heading_ned'])) + self.kd * r
             delta = max(-self.delta_max, min(self.delta_max, delta))
             out = JointState(name=[self.joint], position=[delta], velocity=[0.0], effort=[0.0])
             out.header.stamp = odom.header.stamp   # the step's stamp, to the nanosecond

@@ -125,11 +125,12 @@ def _joints(s: Setup) -> tuple[str, ...]:
 
 
 def _entry(name: str, plane: str, parse: Callable[[Fields, BuildContext], Setup],
-           law: Callable[[Any, float], Controller]) -> ControllerEntry[Setup]:
+           law: Callable[[Any, float], Controller], needs: str) -> ControllerEntry[Setup]:
     return ControllerEntry(name=name, planes=(plane,), parse=parse,
                            build=lambda s, ctx: law(s.params, ctx.control_period),
-                           drives=lambda s, _ctx: _joints(s), diagnostics=True, design=lambda s: s.design)
+                           drives=lambda s, _ctx: _joints(s), diagnostics=True, design=lambda s: s.design,
+                           needs=(needs,))
 
 
-PITCH_ENTRY = _entry(PITCH, 'depth', parse_pitch, NguyenPitch)
-SPEED_ENTRY = _entry(SPEED, 'speed', parse_speed, NguyenSpeed)
+PITCH_ENTRY = _entry(PITCH, 'depth', parse_pitch, NguyenPitch, 'desired_pitch')
+SPEED_ENTRY = _entry(SPEED, 'speed', parse_speed, NguyenSpeed, 'desired_speed')

@@ -13,6 +13,12 @@ avoidance's random moment draws from its own stream of the scenario's seed.
 brake_gain}`` (defaults: the paper's d_min = 2 m, a = 40, b = 2, k4 = 1, d1_min = 3 m, k5 = 10; ours
 0.3 m, 0.1 m/s, 3°, 100 N·s/m).
 
+Defaults designed from the vehicle where the scenario gives none: tau_x_max the largest surge
+force the two thrusters make ahead and astern alike, tau_n_max the largest yaw moment they make
+either way (``auv_control.yaw_authority``), surge_gain and yaw_gain 25 % and 30 % of them (the
+shares of the paper's Maritime I, 50 N and 30 N·m); the error-dynamics gains k, k1-k3 and the
+layers stay the paper's.
+
 Bounds: gains in [0, 10⁴] (k and k3 > 0); layers in (0, 10]; tau_x_max in (0, 10⁵] N, tau_n_max in
 (0, 10⁵] N·m; model errors in (-0.9, 10]; avoidance distances in (0, 10³] m, gains in [0, 10⁴],
 symmetry_band_deg in [0, 90].
@@ -32,10 +38,14 @@ from auv_config.registry import BuildContext, ControllerEntry, design_model
 from auv_control.obstacle_avoidance import AvoidanceParams, ObstacleAvoidance
 from auv_control.underactuated_smc import AvoidingTracker, SmcModel, UnderactuatedSmc, UnderactuatedSmcParams
 from auv_control.yaw_allocation import DifferentialThrust
+from auv_control.yaw_authority import thrust_moment, thrust_surge
 from auv_dynamics.design import PlanarDesign, ThrustYawModel
 
 NAME = 'underactuated_smc'
 GAIN_MAX = 1.0e4
+#: the reaching gains' shares of the limits of (22) by default: Maritime I's 50 N of 200 N and
+#: 30 N·m of 100 N·m (the paper's circle)
+SURGE_GAIN_SHARE, YAW_GAIN_SHARE = 0.25, 0.3
 #: the avoidance's random stream: spawned from the seed under this key, apart from the world's
 AVOIDANCE_STREAM = 0xA701D
 
@@ -74,15 +84,19 @@ def parse(f: Fields, ctx: BuildContext) -> Setup:
     f.only(('type', 'k', 'surge_lambda', 'k1', 'k2', 'k3', 'surge_gain', 'yaw_gain', 'surge_layer', 'yaw_layer',
             'tau_x_max', 'tau_n_max', 'min_surge', 'rate_filter', 'sideslip_tau', 'model_error', 'avoidance'))
     d = design_model(ctx, 'planar', f, NAME, PlanarDesign)
-    tau_x, tau_n = f.positive('tau_x_max', 200.0, ceiling=1.0e5), f.positive('tau_n_max', 100.0, ceiling=1.0e5)
+    spec = {a.name: a.limits for a in ctx.vehicle.actuators}
+    port, starboard = (spec[j] for j in d.joints)
+    # the limits of (22) and the reaching gains designed from the thrusters (auv_control.yaw_authority)
+    tau_x = f.positive('tau_x_max', thrust_surge(port, starboard), ceiling=1.0e5)
+    tau_n = f.positive('tau_n_max', thrust_moment(d.arm, port, starboard), ceiling=1.0e5)
     try:
         params = UnderactuatedSmcParams(
             _model(f, d), k=f.positive('k', 0.1, ceiling=GAIN_MAX),
             surge_lambda=f.number('surge_lambda', 0.5, low=0.0, high=GAIN_MAX),
             k1=f.number('k1', 0.5, low=0.0, high=GAIN_MAX), k2=f.number('k2', 0.5, low=0.0, high=GAIN_MAX),
             k3=f.positive('k3', 0.5, ceiling=GAIN_MAX),
-            surge_gain=f.number('surge_gain', 50.0, low=0.0, high=GAIN_MAX),
-            yaw_gain=f.number('yaw_gain', 30.0, low=0.0, high=GAIN_MAX),
+            surge_gain=f.number('surge_gain', SURGE_GAIN_SHARE * tau_x, low=0.0, high=GAIN_MAX),
+            yaw_gain=f.number('yaw_gain', YAW_GAIN_SHARE * tau_n, low=0.0, high=GAIN_MAX),
             surge_layer=f.positive('surge_layer', 0.05, ceiling=10.0),
             yaw_layer=f.positive('yaw_layer', 0.05, ceiling=10.0),
             surge_force_limits=(-tau_x, tau_x), yaw_moment_limit=tau_n,

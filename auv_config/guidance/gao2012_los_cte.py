@@ -1,6 +1,8 @@
 """``guidance: {type: gao2012_los_cte, los_enter_deg: 40, los_exit_deg: 30, lookahead: 15,
-depth_profile: [[s, D], ...]}``: Gao et al. 2012 §3.1 CTE/LOS guidance with the §4.2 depth
-profile (``auv_guidance.los_cte``)."""
+cte_lookahead: 15, integral_gain: 0, depth_profile: [[s, D], ...]}``: Gao et al. 2012 §3.1 CTE/LOS
+guidance with the §4.2 depth profile, and the CTE mode's line-of-sight desired heading (its
+look-ahead Δ_cte, default ``lookahead``, and integral gain κ, default 0: plain LOS;
+``auv_guidance.los_cte``)."""
 
 from __future__ import annotations
 
@@ -13,6 +15,8 @@ from auv_msgs_py.depth_profile import DepthProfile
 
 #: the longest lookahead distance Δ, m
 LOOKAHEAD_M = 10_000.0
+#: the largest integral LOS gain κ (Fossen 2021 eq. (12.108): κ > 0, of order 1)
+INTEGRAL_GAIN_MAX = 10.0
 
 
 def depth_profile(f: Fields, initial_depth: float) -> DepthProfile:
@@ -27,12 +31,14 @@ def depth_profile(f: Fields, initial_depth: float) -> DepthProfile:
 
 
 def parse(f: Fields, ctx: BuildContext) -> GuidanceParams:
-    f.only(('type', 'los_enter_deg', 'los_exit_deg', 'lookahead', 'depth_profile'))
+    f.only(('type', 'los_enter_deg', 'los_exit_deg', 'lookahead', 'cte_lookahead', 'integral_gain', 'depth_profile'))
     enter = f.number('los_enter_deg', 40.0, low=0.0, high=180.0, strict_low=True)
     exit_ = f.angle('los_exit_deg', 30.0, low=0.0, high=enter, strict_low=True)
-    return GuidanceParams(depth_profile(f, ctx.initial.position[2]), math.radians(enter), exit_,
-                          f.positive('lookahead', 15.0, ceiling=LOOKAHEAD_M))
+    lookahead = f.positive('lookahead', 15.0, ceiling=LOOKAHEAD_M)
+    return GuidanceParams(depth_profile(f, ctx.initial.position[2]), math.radians(enter), exit_, lookahead,
+                          f.positive('cte_lookahead', lookahead, ceiling=LOOKAHEAD_M),
+                          f.number('integral_gain', 0.0, low=0.0, high=INTEGRAL_GAIN_MAX), ctx.control_period)
 
 
 ENTRY = GuidanceEntry(name='gao2012_los_cte', parse=parse, build=lambda params, _ctx: LosCteGuidance(params),
-                      depth_profile=lambda params: params.depth_profile)
+                      depth_profile=lambda params: params.depth_profile, provides=('desired_heading_rate',))

@@ -34,4 +34,4 @@ def parse(f: Fields, ctx: BuildContext) -> VerticalLosParams:
 
 
 ENTRY = GuidanceEntry(name=NAME, parse=parse, build=lambda params, _ctx: VerticalLosGuidance(params),
-                      depth_profile=lambda params: params.profile)
+                      depth_profile=lambda params: params.profile, provides=('desired_pitch', 'desired_speed'))

@@ -12,6 +12,7 @@
 # m22 - m11 = 206 kg against quadratic yaw damping only): fly it with a heading controller.
 name: auv_hm1
 model: planar_twin_thruster
+operating_depth: 6.0     # m: submerged in sea-state-5 troughs (Hs 3.2 m); at the 2 m of Guo's trials it broaches there
 rigid_body:
   length: 2.0            # m
   mass: 644.026          # kg = rho * V, V = 4/3 pi a b c = 0.62832 m^3 (neutrally buoyant)

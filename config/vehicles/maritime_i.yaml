@@ -23,6 +23,7 @@
 # loads take.
 name: maritime_i
 model: planar_twin_thruster
+operating_depth: 6.0     # m: submerged in sea-state-5 troughs (Hs 3.2 m); at 2 m it broaches there
 rigid_body:
   length: 1.9            # m, ours: with D = 0.348 m (cylinder of the volume) the strip-theory yaw
                          #   added inertia and a uniform body give m33 = 80 to 2 %

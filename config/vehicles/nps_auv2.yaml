@@ -6,6 +6,7 @@
 # Derivatives are prime-scaled with ½ρL^k (k = 2..5) as in that paper.
 name: nps_auv2
 model: nps_auv2
+operating_depth: 6.0     # m: the S-route's depth, submerged in sea-state-5 troughs (Hs 3.2 m)
 rigid_body:
   length: 5.3            # m
   mass: 5443.425         # kg  (W/g with W = 53.4 kN)

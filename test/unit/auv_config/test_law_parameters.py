@@ -78,7 +78,8 @@ def test_the_guidance_and_the_navigator_have_theirs_in_the_files_units() -> None
     """An angle ``*_deg`` in degrees, as the file gives it; a list of names as a string array."""
     scenario = load_scenario(SCENARIO)
     assert _values(scenario, 'guidance') == {'guidance.type': 'gao2012_los_cte', 'guidance.los_enter_deg': 40.0,
-                                             'guidance.los_exit_deg': 30.0, 'guidance.lookahead': 15.0}
+                                             'guidance.los_exit_deg': 30.0, 'guidance.lookahead': 15.0,
+                                             'guidance.cte_lookahead': 15.0, 'guidance.integral_gain': 0.0}
     assert _values(scenario, 'navigator') == {'navigation.type': 'ekf', 'navigation.aids': ['usbl'],
                                               'navigation.initial_sigma': 0.5, 'navigation.gate_probability': 0.999,
                                               'navigation.stale_timeout': 1.0}

@@ -11,7 +11,7 @@ from auv_guidance.los_cte import GuidanceParams, LosCteGuidance
 from auv_guidance.waypoint_switcher import RouteParams, SwitchParams, SwitchRule, WaypointSwitcher, reached
 from auv_msgs_py.depth_profile import DepthProfile
 from auv_msgs_py.mission import Route, cross_track_error, distance_to_go
-from auv_msgs_py.types import GuidanceOutput, Mode
+from auv_msgs_py.types import GuidanceOutput, Leg, Mode
 
 NORTH = Route.from_points([(0.0, 0.0), (100.0, 0.0)]).segments[0]
 EAST = Route.from_points([(0.0, 0.0), (0.0, 100.0)]).segments[0]
@@ -98,3 +98,42 @@ def test_mode_hysteresis_and_waypoint_sequence() -> None:
     assert out.heading_error == pytest.approx(-math.pi / 2)
     assert update(_state(100.0, 97.0, 90.0)) is None          # complete
     assert switcher.reached_at == [4, 5]
+
+
+def _leg(route: Route, index: int = 1) -> Leg:
+    return Leg(index, route.segments[index - 1], sum(s.length for s in route.segments[:index - 1]))
+
+
+def test_the_cte_mode_sends_a_line_of_sight_that_steers_back_to_the_path() -> None:
+    """ψ_d = ψ_i - atan(e/Δ) (Fossen 2021 eq. (12.79)): 3 m to starboard of a northbound leg
+    with Δ = 12 m, the desired heading is 14.04° to port, and its rate is that of the LOS angle
+    as e changes, -Δ ė/(Δ² + e²) (checked against a finite difference of the law itself)."""
+    guidance = LosCteGuidance(GuidanceParams(DepthProfile.constant(5.0), lookahead=15.0, cte_lookahead=12.0))
+    leg = _leg(Route.from_points([(0.0, 0.0), (100.0, 0.0)]))
+    x = [1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 40.0, 3.0, 5.0, 0.0, 0.0, math.radians(-10.0)]
+    out = guidance.update(x, leg)
+    assert out.mode is Mode.CTE and out.path_heading == 0.0 and out.cross_track_error == pytest.approx(3.0)
+    assert math.degrees(out.desired_heading) == pytest.approx(-math.degrees(math.atan2(3.0, 12.0)))
+    e_rate = 1.5 * math.sin(math.radians(-10.0))          # the velocity across the path, to starboard
+    assert out.desired_heading_rate == pytest.approx(-12.0 * e_rate / (144.0 + 9.0))
+    dt = 1e-4
+    later = guidance.update([*x[:6], 40.0 + 1.5 * math.cos(x[11]) * dt, 3.0 + e_rate * dt, *x[8:]], leg)
+    assert (later.desired_heading - out.desired_heading) / dt == pytest.approx(out.desired_heading_rate, rel=1e-3)
+
+
+def test_the_integral_line_of_sight_builds_up_in_a_steady_offset_and_restarts_on_each_leg() -> None:
+    """ẏ_int = Δ e / (Δ² + (e + κ y_int)²) (Fossen 2021 eq. (12.109)): held 2 m to starboard, the
+    integral grows and turns the desired heading further to port than the plain LOS; a new leg
+    starts it from zero."""
+    params = GuidanceParams(DepthProfile.constant(5.0), cte_lookahead=10.0, integral_gain=0.5, period=0.05)
+    guidance, plain = LosCteGuidance(params), LosCteGuidance(GuidanceParams(DepthProfile.constant(5.0),
+                                                                             cte_lookahead=10.0))
+    route = Route.from_points([(0.0, 0.0), (100.0, 0.0), (100.0, 100.0)])
+    x = [1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 40.0, 2.0, 5.0, 0.0, 0.0, 0.0]
+    for _ in range(200):
+        out = guidance.update(x, _leg(route))
+    assert guidance.integral > 0.0
+    assert out.desired_heading < plain.update(x, _leg(route)).desired_heading < 0.0
+    first = guidance.update([*x[:6], 98.0, 40.0, *x[8:11], math.pi / 2.0], _leg(route, 2))
+    assert guidance.integral == pytest.approx(10.0 * 2.0 / (100.0 + 4.0) * 0.05)   # one step on the new leg
+    assert first.desired_heading == pytest.approx(math.pi / 2.0 - math.atan2(2.0, 10.0))   # no integral yet

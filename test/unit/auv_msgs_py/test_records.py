@@ -29,7 +29,8 @@ def test_the_guidance_keys_are_its_fields_in_order() -> None:
         'waypoint', 'mode', 'cross_track_error', 'path_heading_ned', 'heading_error', 'desired_heading_ned',
         'distance_to_go', 'reference_north', 'reference_east', 'along_track', 'depth_reference',
         'depth_reference_rate', 'desired_pitch', 'desired_speed', 'reference_velocity_north',
-        'reference_velocity_east', 'reference_acceleration_north', 'reference_acceleration_east')
+        'reference_velocity_east', 'reference_acceleration_north', 'reference_acceleration_east',
+        'desired_heading_rate_ned')
 
 
 def test_optional_references_are_left_off_while_unset_and_read_back_as_nan() -> None:
