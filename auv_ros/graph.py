@@ -11,7 +11,8 @@ normal lockstep run therefore loses no message and times out on no step.
 A node of the user's own (``external``) need not announce itself: its peers wait for the
 endpoints of its kind that the lockstep chain needs (``required``), not for the ones the table
 marks optional (diagnostics out, advisory in), and the plant starts a settle time after the rest
-is up (``EXTERNAL_SETTLE_S``) unless it announces itself too. The plant refuses to start a graph
+is up (``EXTERNAL_SETTLE_S``), announced or not: its peers see its endpoints before its own
+writers have matched theirs, and a first answer sent then misses the recorder. The plant refuses to start a graph
 with more publishers on a topic than its kinds have (``excess_publishers``): a kind started twice,
 the project's node beside the user's.
 
@@ -51,9 +52,9 @@ class GraphSpec:
     external: frozenset[str] = frozenset()
 
 
-#: wall seconds the plant waits, once the rest is up, for the nodes of the user's own that have
-#: not announced themselves: their peers see their endpoints, but their own side of the match
-#: may lag (a first command lost to a writer not yet matched)
+#: wall seconds the plant waits, once the rest is up, for the nodes of the user's own (announced
+#: or not): their peers see their endpoints, but their own side of the match may lag (a first
+#: command lost to a writer not yet matched: the bag then lacks the answer to step 0)
 EXTERNAL_SETTLE_S = 0.5
 
 

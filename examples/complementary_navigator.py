@@ -40,7 +40,7 @@ The protocol it follows, per step k of the plant (stamp t_k = k T):
   than the stale timeout (or two of its periods): the waypoint switcher aborts the mission on it;
 * readiness: nothing beyond its endpoints (the plant starts once its peers see them, and a settle
   time later); announcing its kind on /sim/ready (std_msgs/String) until the first reading, as it
-  does unless told ``-p announce:=false``, lets the plant start at once. Its diagnostics topic,
+  does unless told ``-p announce:=false``, tells the plant it is up. Its diagnostics topic,
   /nav/status, is optional: this node publishes it as above, and without it no fault would abort.
 QoS: reliable, volatile, depth 2000 on the step topics; /nav/status reliable, transient-local,
 depth 1; depth 10 on /sim/ready.

@@ -24,7 +24,7 @@ The protocol it follows, per step k of the plant:
   inputs), with position, velocity and effort filled;
 * readiness: nothing beyond its endpoints (the plant starts once its peers see them, and a settle
   time later); announcing its kind on /sim/ready (std_msgs/String) until the first step, as it
-  does unless told ``-p announce:=false``, lets the plant start at once. Its diagnostics topic,
+  does unless told ``-p announce:=false``, tells the plant it is up. Its diagnostics topic,
   /control/depth/state, is optional: this node has nothing to say there.
 QoS: reliable, volatile, depth 2000 on the step topics, depth 10 on /sim/ready.
 """

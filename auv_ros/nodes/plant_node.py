@@ -7,8 +7,8 @@ seconds it holds the last command, counts and warns, and after ``stall_steps`` s
 a row it stops the run as stalled (a node hung or gone: sim time would only creep). Realtime: a wall-clock timer steps
 at the control period with the latest command (zero-order hold). It starts only once every
 node it waits for has announced itself on /sim/ready and its own endpoints are matched (and,
-for a node of the user's own that does not announce itself, a settle time later:
-``graph.EXTERNAL_SETTLE_S``); until then it logs every ``wait_report`` wall seconds what each of
+with nodes of the user's own, a settle time later, whether they announce themselves or not: an
+announcement says nothing of their writers' side of the match; ``graph.EXTERNAL_SETTLE_S``); until then it logs every ``wait_report`` wall seconds what each of
 those nodes lacks. It refuses to start a graph with more publishers on a topic than its kinds
 have (``graph.excess_publishers``: a kind started twice).
 Non-finite commands are rejected and counted, never integrated; a state that diverges or a
@@ -51,7 +51,7 @@ class PlantNode(ScenarioNode):
         own = [n for n in sc.nodes if n != 'plant' and n not in sc.external]
         self.declare_parameter('wait_for', own or [''])
         self._waiting_for = {n for n in self.get_parameter('wait_for').value if n}
-        self._unannounced = set(sc.external)   # nodes of the user's own: announcing is theirs to choose
+        self._external = bool(sc.external)     # nodes of the user's own: their matches may lag their announcing
         self._settle: Timer | None = None
         self._settled = False
         self.world = World(world_config(sc))
@@ -83,7 +83,6 @@ class PlantNode(ScenarioNode):
     # --- start-up -------------------------------------------------------------------------
     def _on_ready_msg(self, msg: String) -> None:
         self._waiting_for.discard(msg.data)
-        self._unannounced.discard(msg.data)
         self._maybe_start()
 
     def on_ready(self) -> None:
@@ -99,9 +98,9 @@ class PlantNode(ScenarioNode):
         return (*graph.waiting_report(self._waiting_for, nodes, spec, view), *super().waiting())
 
     def _settled_now(self) -> bool:
-        """Whether the nodes of the user's own that have not announced themselves have had their
-        settle time since the rest was up (its timer started on the first call)."""
-        if not self._unannounced or self._settled:
+        """Whether the nodes of the user's own have had their settle time since the rest was up
+        (its timer started on the first call)."""
+        if not self._external or self._settled:
             return True
         if self._settle is None:
             self._settle = self.create_timer(graph.EXTERNAL_SETTLE_S, self._on_settled, clock=self.steady)

@@ -9,8 +9,8 @@
   joints each plane's controller names (with the JointState field and unit each one's quantity
   goes in), the joints held fixed, the sensors and every how many steps each is sampled, and
   ``timing.step_timeout``;
-* ``<!-- generated: settle -->`` — the settle time the plant gives a node that does not announce
-  itself (``auv_ros.graph.EXTERNAL_SETTLE_S``); ``<!-- generated: startup -->`` the launcher's
+* ``<!-- generated: settle -->`` — the settle time the plant gives the nodes of the user's own, announced
+  or not (``auv_ros.graph.EXTERNAL_SETTLE_S``); ``<!-- generated: startup -->`` the launcher's
   start-up timeout (``auv_sim.launcher.RunOptions.startup_timeout``);
 * ``<!-- generated: checks -->`` — the scenario and sets ``auv-sim check-node`` checks each kind
   on (``auv_sim.check_node.CHECKS``), and its duration and timeouts.
