@@ -8,9 +8,10 @@ a row it stops the run as stalled (a node hung or gone: sim time would only cree
 at the control period with the latest command (zero-order hold). It starts only once every
 node it waits for has announced itself on /sim/ready and its own endpoints are matched (and,
 with nodes of the user's own, a settle time later, whether they announce themselves or not: an
-announcement says nothing of their writers' side of the match; ``graph.EXTERNAL_SETTLE_S``); until then it logs every ``wait_report`` wall seconds what each of
-those nodes lacks. It refuses to start a graph with more publishers on a topic than its kinds
-have (``graph.excess_publishers``: a kind started twice).
+announcement says nothing of their writers' side of the match; ``graph.EXTERNAL_SETTLE_S``);
+until then it logs every ``wait_report`` wall seconds what each of those nodes lacks. It
+refuses to start a graph with more publishers on a topic than its kinds have
+(``graph.excess_publishers``: a kind started twice).
 Non-finite commands are rejected and counted, never integrated; a state that diverges or a
 hull that broaches stops the plant with the reason.
 
