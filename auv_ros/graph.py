@@ -11,8 +11,9 @@ normal lockstep run therefore loses no message and times out on no step.
 A node of the user's own (``external``) need not announce itself: its peers wait for the
 endpoints of its kind that the lockstep chain needs (``required``), not for the ones the table
 marks optional (diagnostics out, advisory in), and the plant starts a settle time after the rest
-is up (``EXTERNAL_SETTLE_S``), announced or not: its peers see its endpoints before its own
-writers have matched theirs, and a first answer sent then misses the recorder. The plant refuses to start a graph
+is up (``EXTERNAL_SETTLE_S``; for one that announces itself, a settle time after it does): its
+peers see its endpoints before its own writers have matched theirs, and a first answer sent then
+misses the recorder. The plant refuses to start a graph
 with more publishers on a topic than its kinds have (``excess_publishers``): a kind started twice,
 the project's node beside the user's.
 

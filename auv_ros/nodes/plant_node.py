@@ -53,6 +53,7 @@ class PlantNode(ScenarioNode):
         self.declare_parameter('wait_for', own or [''])
         self._waiting_for = {n for n in self.get_parameter('wait_for').value if n}
         self._external = bool(sc.external)     # nodes of the user's own: their matches may lag their announcing
+        self._unannounced = set(sc.external)   # ... and announcing is theirs to choose
         self._settle: Timer | None = None
         self._settled = False
         self.world = World(world_config(sc))
@@ -84,6 +85,11 @@ class PlantNode(ScenarioNode):
     # --- start-up -------------------------------------------------------------------------
     def _on_ready_msg(self, msg: String) -> None:
         self._waiting_for.discard(msg.data)
+        if msg.data in self._unannounced:     # a node of one's own says it is up: its settle starts now
+            self._unannounced.discard(msg.data)
+            if self._settle is not None:
+                self._settle.cancel()
+            self._settle, self._settled = None, False
         self._maybe_start()
 
     def on_ready(self) -> None:
@@ -100,7 +106,8 @@ class PlantNode(ScenarioNode):
 
     def _settled_now(self) -> bool:
         """Whether the nodes of the user's own have had their settle time since the rest was up
-        (its timer started on the first call)."""
+        and since the last of them that announces itself did (its timer started on the first call
+        after either)."""
         if not self._external or self._settled:
             return True
         if self._settle is None:
