@@ -16,8 +16,9 @@ hands out (eq. (31), ``auv_guidance.waypoint_switcher``):
 
        ψ_d = ψ_i - atan((e + κ y_int)/Δ_cte),   ẏ_int = Δ_cte e / (Δ_cte² + (e + κ y_int)²)
 
-   with κ = 0 (``integral_gain``) the plain LOS law; κ > 0 the integral LOS that takes out the
-   steady cross-track offset of a current (y_int restarts at each leg). Its rate, from
+   with κ = 0 (``integral_gain``) the plain LOS law; κ > 0 the integral LOS, designed to take out
+   a current's steady cross-track offset on a straight path (y_int restarts at each leg; on the
+   S-route's legs it did not: docs/papers/guo2003.md). Its rate, from
    ė = the NED velocity across the path, is ψ̇_d = -Δ (ė + κ ẏ_int) / (Δ² + (e + κ y_int)²);
    in LOS mode the same with Δ, κ = 0 (the look-ahead point is Δ ahead of the projection);
 4. vertical guidance (§3.2, §4.2): the along-track distance s (the leg's start plus the
