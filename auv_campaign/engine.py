@@ -5,7 +5,8 @@ runs are pure Python and hold the GIL); ``scheduler='tcp://host:8786'`` submits 
 cluster unchanged (its workers need this package installed). Each run is one task
 (``auv_campaign.worker.execute``; in a ``mode: graph`` campaign each task starts the run's
 launcher, ``auv_campaign.graph_run``, and its bag goes under ``<out>/bags/``). The runs are
-listed and handed out one at a time, as many at once as the cluster has worker threads: a
+listed and handed out one at a time, two per worker thread (one flying, one queued on the worker
+so that it never waits for the client's next submission between two runs): a
 finished run's row is on disk (``auv_campaign.results``) before the next run is submitted, so
 whatever ends the campaign it loses at most the runs in flight, and a re-started one skips every
 row it holds. Progress is a tqdm bar: runs done / total, failures, ETA and the aggregate
@@ -28,6 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import dask.config
 from distributed import Client, LocalCluster, wait
 from distributed.diagnostics.plugin import WorkerPlugin
 
@@ -36,11 +38,16 @@ from auv_campaign.graph_run import GraphOptions, watch_parent
 from auv_campaign.results import ResultStore
 from auv_campaign.runs import RunSpec, expand
 from auv_campaign.spec import CampaignSpec, report_settings, spec_hash
-from auv_campaign.worker import execute, identity
+from auv_campaign.worker import execute, forget_scenarios, identity
 from auv_ros.process import StopSignals
 
 #: seconds between looks at the signals and the cluster while no run finishes
 POLL_S = 0.5
+#: the embedded cluster's worker settings: no statistical profiler (``start_client``)
+WORKER_CONFIG = {'distributed.worker.profile.enabled': False}
+#: runs in flight per worker thread: one flying, one queued on its worker (the scheduler's default
+#: ``worker-saturation`` 1.1 assigns two to a one-thread worker)
+PER_THREAD = 2
 #: seconds a cluster may go without any worker before the campaign ends
 NO_WORKER_S = 60.0
 #: seconds a worker of the embedded cluster may be missing before it is replaced
@@ -96,23 +103,40 @@ class ParentWatch(WorkerPlugin):
         watch_parent(lambda: os._exit(1))
 
 
+class FreshScenarios(WorkerPlugin):
+    """A Dask worker plugin registered by every campaign: a worker drops the scenarios it loaded
+    for an earlier campaign (``worker.run_scenario``), whose files may have changed since."""
+
+    name = 'auv_campaign.fresh_scenarios'
+
+    def setup(self, worker: Any) -> None:
+        """Forget the loaded scenarios."""
+        forget_scenarios()
+
+
 def start_client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
     """A Dask client (and the embedded cluster it owns, or None); one line if neither comes up."""
     if scheduler is not None:
         try:
-            return Client(scheduler_address(scheduler), timeout=CONNECT_S), None
+            client = Client(scheduler_address(scheduler), timeout=CONNECT_S)
         except (OSError, TimeoutError) as exc:
             raise CampaignError(f'--scheduler {scheduler}: no Dask scheduler answered within {CONNECT_S:g} s') \
                 from exc
+        client.register_plugin(FreshScenarios())
+        return client, None
     try:
-        # the scheduler's HTTP server always listens: on a free port of localhost, not 8787 for all
-        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR,
-                               scheduler_kwargs={'dashboard': False, 'dashboard_address': '127.0.0.1:0'})
+        # the scheduler's HTTP server always listens: on a free port of localhost, not 8787 for all;
+        # the workers' statistical profiler (a stack walk of the running task every 10 ms, for the
+        # dashboard this cluster does not serve) is off: it cost the runs ~15 % of their speed
+        with dask.config.set(WORKER_CONFIG):
+            cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR,
+                                   scheduler_kwargs={'dashboard': False, 'dashboard_address': '127.0.0.1:0'})
     except (RuntimeError, OSError, TimeoutError) as exc:
         raise CampaignError(f'the local Dask cluster did not start: {exc}') from exc
     client = Client(cluster)
     client.register_plugin(ParentWatch())
+    client.register_plugin(FreshScenarios())
     return client, cluster
 
 
@@ -147,7 +171,7 @@ class _Respawn:
 
 
 class _Flight:
-    """The runs in flight on the cluster, topped up to its worker threads as rows are written."""
+    """The runs in flight on the cluster, topped up to ``PER_THREAD`` per worker thread as rows are written."""
 
     def __init__(self, client: Any, campaign: str, todo: Iterator[RunSpec], cluster: Any,
                  graph: GraphOptions | None) -> None:
@@ -167,7 +191,7 @@ class _Flight:
         return self._workers
 
     def top_up(self) -> None:
-        slots = max(1, sum(self.client.nthreads().values()))
+        slots = PER_THREAD * max(1, sum(self.client.nthreads().values()))
         while len(self.futures) < slots:
             run = next(self.todo, None)
             if run is None:

@@ -13,6 +13,7 @@ import math
 import shutil
 import time
 import traceback
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -32,6 +33,31 @@ from auv_sim.headless import HeadlessResult, headless_metrics, run_headless
 OUTCOMES = ('complete', 'aborted', 'over_budget', 'failed')
 #: the controller column of a plane whose node is one's own (``external``)
 EXTERNAL = 'external'
+#: how many loaded scenarios a worker keeps (a campaign's variants × seas × grid points)
+LOADED_MAX = 64
+
+#: the scenarios this worker process has loaded, by (scenario, sea, sets): loading reads and
+#: validates the YAML of the scenario, its vehicle, sensors and sea (~50 ms), and the seeds of
+#: a campaign share one load (the seed is a field of the frozen scenario, used only by the run)
+_loaded: dict[tuple[str, str, tuple[str, ...]], Scenario] = {}
+
+
+def forget_scenarios() -> None:
+    """Drop the loaded scenarios (a campaign starts: its files may have changed since the last)."""
+    _loaded.clear()
+
+
+def run_scenario(run: RunSpec) -> Scenario:
+    """The scenario of ``run``, as ``load_scenario`` gives it, loaded once per worker for all its seeds."""
+    key = (run.scenario, run.sea, run.sets)
+    scenario = _loaded.get(key)
+    if scenario is None:
+        scenario = load_scenario(run.scenario, sea=run.sea, sets=run.sets)
+        if len(_loaded) >= LOADED_MAX:
+            del _loaded[next(iter(_loaded))]
+        _loaded[key] = scenario
+    # as loaded with the seed given: the file's own seed is not read
+    return replace(scenario, seed=run.seed, readings={k: v for k, v in scenario.readings.items() if k != 'seed'})
 
 
 def identity(run: RunSpec, campaign: str) -> dict[str, Any]:
@@ -53,7 +79,7 @@ def execute(run: RunSpec, campaign: str, graph: GraphOptions | None = None) -> d
     row = identity(run, campaign)
     start = time.monotonic()
     try:
-        scenario = load_scenario(run.scenario, sea=run.sea, seed=run.seed, sets=run.sets)
+        scenario = run_scenario(run)
         gnc = scenario.gnc
         row['vehicle'] = scenario.vehicle.name
         row['guidance'] = gnc.guidance.type if gnc is not None else ''

@@ -26,6 +26,7 @@ the same errors.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from auv_dynamics.noise import GaussianStream
@@ -88,3 +89,60 @@ class ErrorProcess:
             lsb = self._quantum
             return tuple([lsb * round(y / lsb) for y in out])
         return tuple(out)
+
+
+class ErrorGroup:
+    """The error processes of several quantities of one sensor applied in one pass: the same
+    arithmetic and the same draws, in the same order, as applying each in turn (per quantity its
+    white draws, then its Gauss–Markov ones, then its random walk's), so a run's errors are the
+    same either way. The draws come in one ``take`` per sample, so the group's stream must be the
+    sole user of its generator (the IMU's; a DVL also draws its dropouts from its generator)."""
+
+    __slots__ = ('_draws', '_gain', '_gm', '_gm_steps', '_noise', '_offset', '_quantised', '_sigma', '_walk',
+                 '_walk_steps', '_white')
+
+    def __init__(self, processes: Sequence[ErrorProcess], noise: GaussianStream) -> None:
+        self._noise = noise
+        self._gain: list[float] = []
+        self._offset: list[float] = []
+        self._gm: list[float] = []
+        self._walk: list[float] = []
+        self._sigma: list[float] = []
+        self._white: list[int] = []                              # each axis's white draw
+        self._gm_steps: list[tuple[int, float, float, int]] = []    # (axis, φ, q, draw)
+        self._walk_steps: list[tuple[int, float, int]] = []         # (axis, q, draw)
+        self._quantised: list[tuple[int, float]] = []               # (axis, LSB)
+        draw = 0
+        for p in processes:
+            axes = range(len(self._gain), len(self._gain) + p._n)
+            self._gain += p._gain
+            self._offset += p._offset
+            self._gm += p._gm
+            self._walk += p._walk
+            self._sigma += [p._sigma] * p._n
+            self._white += [draw + i for i in range(p._n)]
+            draw += p._n
+            if p._gm_q:
+                self._gm_steps += [(a, p._phi, p._gm_q, draw + i) for i, a in enumerate(axes)]
+                draw += p._n
+            if p._walk_q:
+                self._walk_steps += [(a, p._walk_q, draw + i) for i, a in enumerate(axes)]
+                draw += p._n
+            if p._quantum:
+                self._quantised += [(a, p._quantum) for a in axes]
+        self._draws = draw
+
+    def apply(self, values: Sequence[float]) -> list[float]:
+        """The measurements of the true ``values`` (every quantity's axes in order); then the
+        slow terms advance one sample."""
+        e = self._noise.take(self._draws)
+        out = [v * g + o + b + w + s * e[i] for v, g, o, b, w, s, i in
+               zip(values, self._gain, self._offset, self._gm, self._walk, self._sigma, self._white, strict=True)]
+        gm, walk = self._gm, self._walk
+        for a, phi, q, i in self._gm_steps:
+            gm[a] = phi * gm[a] + q * e[i]
+        for a, q, i in self._walk_steps:
+            walk[a] = walk[a] + q * e[i]
+        for a, lsb in self._quantised:
+            out[a] = lsb * round(out[a] / lsb)
+        return out

@@ -39,7 +39,7 @@ import numpy as np
 
 from auv_dynamics.kinematics import Matrix3, rotation_matrix
 from auv_dynamics.noise import GaussianStream
-from auv_dynamics.sensor_errors import ErrorModel, ErrorProcess
+from auv_dynamics.sensor_errors import ErrorGroup, ErrorModel, ErrorProcess
 from auv_msgs_py.frames import vec3
 from auv_msgs_py.state import NU, POSITION, View
 from auv_msgs_py.types import DepthReading, DvlReading, FixReading, ImuReading, Reading
@@ -191,27 +191,30 @@ class Imu:
         noise = GaussianStream(rng)
         period = 1.0 / spec.rate
         self.deviation = tuple(spec.heading_deviation * d for d in noise.take(2))   # (B, C), rad
-        self._attitude = ErrorProcess(spec.attitude, 2, period, noise)
-        self._heading = ErrorProcess(spec.heading, 1, period, noise)
-        self._gyro = ErrorProcess(spec.gyro, 3, period, noise)
-        self._accel = ErrorProcess(spec.accel, 3, period, noise)
+        # each quantity's constants drawn in this order; each sample's draws: heading, roll and
+        # pitch, rates, specific force (the generator is the stream's alone: ``ErrorGroup``)
+        attitude = ErrorProcess(spec.attitude, 2, period, noise)
+        heading = ErrorProcess(spec.heading, 1, period, noise)
+        gyro = ErrorProcess(spec.gyro, 3, period, noise)
+        accel = ErrorProcess(spec.accel, 3, period, noise)
+        self._errors = ErrorGroup((heading, attitude, gyro, accel), noise)
         self._g = env.g
 
     def read(self, body: Body) -> ImuReading:
         """Sample the body's 6-DOF view with its acceleration ν̇ and rotation R_b^n."""
         x = body.view()
         u, v, w, p, q, r = x[NU]
-        a, (_, _, down) = body.view_derivatives(), body.rotation()
+        a = body.view_derivatives()
+        phi, theta, psi = x[_ROLL], x[_PITCH], x[_YAW]
+        cth = math.cos(theta)
+        down = (-math.sin(theta), cth * math.sin(phi), cth * math.cos(phi))   # R_b^n's last row
         g = self._g
         ax = a[_U] + q * w - r * v - down[0] * g
         ay = a[_V] + r * u - p * w - down[1] * g
         az = a[_W] + p * v - q * u - down[2] * g
-        psi = x[_YAW]
         b, c = self.deviation
-        (heading,) = self._heading.apply((psi + b * math.sin(psi) + c * math.cos(psi),))
-        roll, pitch = self._attitude.apply((x[_ROLL], x[_PITCH]))
-        return ImuReading((roll, pitch, heading), vec3(self._gyro.apply((p, q, r))),
-                          vec3(self._accel.apply((ax, ay, az))))
+        y = self._errors.apply((psi + b * math.sin(psi) + c * math.cos(psi), phi, theta, p, q, r, ax, ay, az))
+        return ImuReading((y[1], y[2], y[0]), (y[3], y[4], y[5]), (y[6], y[7], y[8]))
 
 
 class Dvl:

@@ -46,7 +46,7 @@ from scipy.stats import chi2
 
 from auv_dynamics.kinematics import rotation_matrix
 from auv_dynamics.sensors import ATMOSPHERE_PA
-from auv_guidance.ekf_kernels import predict, scalar_update, symmetrize, vector_update
+from auv_guidance.ekf_kernels import imu_update, scalar_update, symmetrize, vector_update
 from auv_guidance.pose_covariance import POSE_SIZE, pose_index
 from auv_msgs_py.state import View
 from auv_msgs_py.types import DepthReading, DvlReading, FixReading, ImuReading
@@ -150,6 +150,7 @@ class ExtendedKalmanFilter:
         self._gate1 = float(chi2.ppf(params.gate_probability, 1))
         self._gate3 = float(chi2.ppf(params.gate_probability, 3))
         self._r_dvl = params.dvl_sigma**2 + params.dvl_bias_sigma**2
+        self._r_heading = params.heading_sigma**2
         self._x = np.zeros(_N)
         self._x[_POSITION] = params.initial_position
         self._P = np.zeros((_N, _N))
@@ -182,8 +183,7 @@ class ExtendedKalmanFilter:
         self._steps += 1
         if imu is not None:
             if self._started:
-                self._predict(imu, self._steps * self._period)
-                self._heading(imu.attitude[2])
+                self._imu(imu, self._steps * self._period)
             else:
                 self._start(imu)
             self._steps = 0
@@ -237,14 +237,23 @@ class ExtendedKalmanFilter:
         self._q_tilt = (pr.gravity * pr.attitude_sigma * dt) ** 2
         self._q_psi = (pr.gyro_sigma * dt) ** 2
 
-    def _predict(self, imu: ImuReading, dt: float) -> None:
-        """Propagate x and P over ``dt`` with one IMU reading (module docstring; ``ekf_kernels.predict``)."""
+    def _imu(self, imu: ImuReading, dt: float) -> None:
+        """Propagate x and P over ``dt`` with one IMU reading (module docstring), then fold in its
+        AHRS heading, h = ψ + b_ψ + B sin ψ + C cos ψ (``ekf_kernels.imu_update``)."""
         if dt != self._step:
             self._set_step(dt)
         tilt0 = self._tilt
         self._tilt, self._rates = (imu.attitude[0], imu.attitude[1]), imu.rates
-        self.distance += predict(self._x, self._P, self._F, self._Q, self._T, tilt0, self._tilt, imu.rates,
-                                 imu.specific_force, dt, self.params.gravity, self._q_nu, self._q_tilt, self._q_psi)
+        gate = math.inf if 'heading' in self._ungated else self._gate1
+        distance, accepted = imu_update(self._x, self._P, self._F, self._Q, self._T, tilt0, self._tilt, imu.rates,
+                                        imu.specific_force, dt, self.params.gravity, self._q_nu, self._q_tilt,
+                                        self._q_psi, imu.attitude[2], self._h_heading, self._r_heading, gate,
+                                        self._K1, self._H1, self._A)
+        self.distance += distance
+        if accepted:
+            self._ungated.discard('heading')
+        else:
+            self.rejected['heading'] += 1
 
     # -- measurement updates ------------------------------------------------------------------
 
@@ -268,16 +277,6 @@ class ExtendedKalmanFilter:
             return False
         self._ungated.discard(name)
         return True
-
-    def _heading(self, measured: float) -> None:
-        """AHRS heading: h = ψ + b_ψ + B sin ψ + C cos ψ (the compass's one-cycle deviation)."""
-        x, h = self._x, self._h_heading
-        psi, b, c = x[_YAW], x[_DEVIATION_B], x[_DEVIATION_C]
-        sp, cp = math.sin(psi), math.cos(psi)
-        h[_YAW], h[_DEVIATION_B], h[_DEVIATION_C] = 1.0 + b * cp - c * sp, sp, cp
-        self._scalar('heading', wrap(measured - psi - x[_HEADING_BIAS] - b * sp - c * cp), h,
-                     self.params.heading_sigma**2)
-        x[_YAW] = wrap(x[_YAW])
 
     def _dvl(self, z: tuple[float, float, float]) -> None:
         """Bottom-lock velocity: h = (1+s)ν."""

@@ -200,3 +200,23 @@ def predict(x: np.ndarray, P: np.ndarray, F: np.ndarray, Q: np.ndarray, T: np.nd
     Q[6, 6] = q_psi / c2
     propagate(P, F, Q, T)
     return math.hypot(dn, de)
+
+
+@njit
+def imu_update(x: np.ndarray, P: np.ndarray, F: np.ndarray, Q: np.ndarray, T: np.ndarray,
+               tilt0: tuple[float, float], attitude: tuple[float, float], rates: tuple[float, float, float],
+               force: tuple[float, float, float], dt: float, g: float, q_nu: float, q_tilt: float, q_psi: float,
+               heading: float, h: np.ndarray, r: float, gate: float, K: np.ndarray, H: np.ndarray,
+               A: np.ndarray) -> tuple[float, bool]:
+    """One IMU reading: ``predict`` over ``dt``, then its AHRS ``heading`` folded in by
+    ``scalar_update`` (variance ``r``, ``gate``) with h = ψ + b_ψ + B sin ψ + C cos ψ (the
+    compass's one-cycle deviation; ``h`` the filter's row, its ψ, B and C entries set here), ψ
+    wrapped after. Returns the step's horizontal distance (m) and whether the heading passed its
+    gate. One call where there were two (each call from Python costs about a microsecond)."""
+    distance = predict(x, P, F, Q, T, tilt0, attitude, rates, force, dt, g, q_nu, q_tilt, q_psi)
+    psi, bias, b, c = x[6], x[8], x[10], x[11]   # ψ, b_ψ, B, C
+    sp, cp = math.sin(psi), math.cos(psi)
+    h[6], h[10], h[11] = 1.0 + b * cp - c * sp, sp, cp
+    accepted = scalar_update(P, x, h, _wrap(heading - psi - bias - b * sp - c * cp), r, gate, K, H, A, T)
+    x[6] = _wrap(x[6])
+    return distance, accepted

@@ -109,15 +109,37 @@ def quaternion_enu_to_attitude_ned(q: Quat) -> Vec3:
 def attitude_through_quaternion(phi: float, theta: float, psi: float) -> Vec3:
     """A marine attitude as a receiver of it in a message sees it (ψ wrapped, rounding
     of the quaternion round trip included): the headless runner applies this where the
-    node graph sends an attitude, so that both see bit-identical numbers."""
-    return quaternion_enu_to_attitude_ned(attitude_ned_to_quaternion_enu(phi, theta, psi))
+    node graph sends an attitude, so that both see bit-identical numbers.
+
+    The same operations as ``quaternion_enu_to_attitude_ned(attitude_ned_to_quaternion_enu(…))``
+    in the same order, written out in one function (it runs several times a control step)."""
+    two_pi, half_pi = 2.0 * math.pi, math.pi / 2.0
+    yaw = math.fmod(half_pi - psi + math.pi, two_pi)   # wrap_angle(π/2 − ψ)
+    if yaw <= 0.0:
+        yaw += two_pi
+    yaw -= math.pi
+    pitch = -theta
+    cr, sr = math.cos(phi / 2.0), math.sin(phi / 2.0)
+    cp, sp = math.cos(pitch / 2.0), math.sin(pitch / 2.0)
+    cy, sy = math.cos(yaw / 2.0), math.sin(yaw / 2.0)
+    x = sr * cp * cy - cr * sp * sy
+    y = cr * sp * cy + sr * cp * sy
+    z = cr * cp * sy - sr * sp * cy
+    w = cr * cp * cy + sr * sp * sy
+    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+    yaw = math.fmod(half_pi - math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)) + math.pi, two_pi)
+    if yaw <= 0.0:
+        yaw += two_pi
+    return (roll, -pitch, yaw - math.pi)
 
 
 def wire_state(x: Sequence[float]) -> list[float]:
     """A 12-state [u v w p q r N E D φ θ ψ] as the receiver of its Odometry message sees it (the
     attitude through the quaternion; the other fields cross exactly)."""
-    *rest, roll, pitch, yaw = x
-    return [*rest, *attitude_through_quaternion(roll, pitch, yaw)]
+    out = list(x)
+    out[9:12] = attitude_through_quaternion(out[9], out[10], out[11])
+    return out
 
 
 #: the pose perturbation in ENU/FLU (x y z roll pitch yaw) as signed components of the NED/FRD one

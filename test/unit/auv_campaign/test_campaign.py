@@ -130,3 +130,23 @@ def test_a_run_whose_plant_diverges_is_failed(campaign: Path, monkeypatch: pytes
     row = execute(next(expand(load_spec(str(campaign)))), 'mini')
     assert row['outcome'] == 'failed'
     assert row['reason'] == 'DivergenceError: plant state diverged at t = 3.000 s: nan'
+
+
+def test_a_worker_loads_a_scenario_once_for_all_its_seeds(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The seeds of one (scenario, sea, sets) share one load on a worker, and each run's scenario
+    is the one ``auv-sim run --seed`` would load, field for field."""
+    from auv_campaign import worker
+    from auv_campaign.runs import RunSpec
+    from auv_config.scenario import load_scenario
+
+    worker.forget_scenarios()
+    loads: list[str] = []
+    monkeypatch.setattr(worker, 'load_scenario', lambda name, **kw: loads.append(name) or load_scenario(name, **kw))
+    for seed in (3, 7, 3):
+        run = RunSpec('gao2012_s_route', 'waves', seed, ('duration=5.0',))
+        assert worker.run_scenario(run) == load_scenario('gao2012_s_route', sea='waves', seed=seed,
+                                                         sets=('duration=5.0',))
+    assert loads == ['gao2012_s_route']
+    worker.forget_scenarios()
+    worker.run_scenario(run)
+    assert loads == ['gao2012_s_route'] * 2

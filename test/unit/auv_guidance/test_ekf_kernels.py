@@ -4,6 +4,8 @@ replaces (numpy's products), and a gate refuses a reading without changing the f
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -112,3 +114,34 @@ def test_a_prediction_compiled_is_the_prediction_interpreted(rng: np.random.Gene
     x, P, F, Q, distance = results[0]
     assert distance == pytest.approx(0.5 * 0.05 * 2 * 1.5, rel=0.01)   # ~u dt along the heading
     assert x[8] == 0.999 * 2e-3 and F[6, 7] == pytest.approx(-0.05 * np.cos(0.012) / np.cos(-0.018))
+
+
+def test_an_imu_update_is_the_prediction_then_the_heading_update(rng: np.random.Generator) -> None:
+    """``imu_update`` = ``predict`` then the gated heading row h = ψ + b_ψ + B sin ψ + C cos ψ,
+    compiled and interpreted alike."""
+    x0 = np.array([10.0, -5.0, 6.0, 1.5, 0.02, -0.01, 3.1, 1e-4, 2e-3, 0.01, 0.02, -0.01])
+    P0, Q0 = _spd(rng), np.diag(rng.uniform(0.0, 1e-4, N))
+    F0 = np.eye(N)
+    F0[8, 8] = 0.999
+    args = ((0.01, -0.02), (0.012, -0.018), (0.001, -0.002, 0.03), (0.05, -0.1, -9.8), 0.05, 9.81, 1e-6, 2e-7, 3e-8)
+    measured, r = -3.1, 4e-6
+    x, P, F, Q = x0.copy(), P0.copy(), F0.copy(), Q0.copy()
+    s = _scratch()
+    distance = ek.predict(x, P, F, Q, s['T'], *args)
+    psi, bias, b, c = x[6], x[8], x[10], x[11]
+    h = np.zeros(N)
+    h[6], h[8], h[10], h[11] = 1.0 + b * np.cos(psi) - c * np.sin(psi), 1.0, np.sin(psi), np.cos(psi)
+    y = ek._wrap(measured - psi - bias - b * np.sin(psi) - c * np.cos(psi))
+    assert ek.scalar_update(P, x, h, y, r, math.inf, s['K'], s['H'], s['A'], s['T'])
+    x[6] = ek._wrap(x[6])
+    for kernel in (ek.imu_update, interpreted(ek.imu_update)):
+        xk, Pk, Fk, Qk = x0.copy(), P0.copy(), F0.copy(), Q0.copy()
+        hk = np.zeros(N)
+        hk[8] = 1.0
+        sk = _scratch()
+        got = kernel(xk, Pk, Fk, Qk, sk['T'], *args, measured, hk, r, math.inf, sk['K'], sk['H'], sk['A'])
+        assert got[0] == pytest.approx(distance, abs=1e-12) and got[1]
+        np.testing.assert_allclose(xk, x, rtol=0.0, atol=1e-12)
+        np.testing.assert_allclose(Pk, P, rtol=0.0, atol=1e-12)
+        np.testing.assert_allclose(hk, h, rtol=0.0, atol=1e-12)
+    assert -math.pi < x[6] <= math.pi

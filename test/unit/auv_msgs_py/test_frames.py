@@ -42,6 +42,17 @@ def test_quaternion_round_trip(phi: float, theta: float, psi: float) -> None:
     assert back == pytest.approx((phi, theta, psi), abs=1e-9)
 
 
+@given(st.floats(-10.0, 10.0), st.floats(-2.0, 2.0), st.floats(-10.0, 10.0))
+def test_the_wire_round_trip_is_that_of_the_two_conversions_bit_for_bit(phi: float, theta: float,
+                                                                       psi: float) -> None:
+    """``attitude_through_quaternion`` writes the two conversions out in one function: the same
+    numbers to the last bit, so the headless runner and the node graph still agree exactly."""
+    composed = frames.quaternion_enu_to_attitude_ned(frames.attitude_ned_to_quaternion_enu(phi, theta, psi))
+    assert frames.attitude_through_quaternion(phi, theta, psi) == composed
+    state = [0.1 * i for i in range(9)] + [phi, theta, psi]
+    assert frames.wire_state(state) == [*state[:9], *composed]
+
+
 @given(angles, pitches, angles)
 def test_quaternion_matches_rotation_matrix_product(phi: float, theta: float, psi: float) -> None:
     """R_ENU^FLU = R_ENU^NED R_NED^FRD R_FRD^FLU, checked on the matrices."""
