@@ -34,9 +34,16 @@ class Series:
 _CODES: dict[type, dict[Enum, int]] = {}
 
 
+#: records an append keeps as they are before writing them into the columns, a column at a time
+#: (a record's fields one by one into numpy cost the headless runner ~3 µs a control step)
+PENDING = 256
+
+
 class RecordSeries(Generic[R]):
     """Stamped records of one type, one preallocated column per field (``capacity`` rows; a
-    series that fills up doubles, which only the bag reader's stream of unknown length does)."""
+    series that fills up doubles, which only the bag reader's stream of unknown length does).
+    Appended records wait, up to ``PENDING`` of them, until a read or a full buffer writes them
+    into the columns together."""
 
     def __init__(self, kind: type[R], capacity: int) -> None:
         self.kind = kind
@@ -52,6 +59,8 @@ class RecordSeries(Generic[R]):
         self._widths: list[tuple[int, int]] = []
         #: the plan bound to the current column arrays (index, column, codes), rebound on growth
         self._writes: list[tuple[int, np.ndarray, dict[Enum, int] | None]] = []
+        #: the field values of the records appended since the last write into the columns
+        self._pending: list[tuple[Any, ...]] = []
 
     def _allocate(self, first: R) -> None:
         """Lay out the columns from the first record (a numbered field's length is its)."""
@@ -85,14 +94,26 @@ class RecordSeries(Generic[R]):
                 return False
         if self._n == self._capacity:
             self._grow()
-        k = self._n
-        self._t[k] = t
-        for i, column, codes in self._writes:
-            column[k] = values[i] if codes is None else codes[values[i]]
-        self._n = k + 1
+        self._t[self._n] = t
+        self._n += 1
+        pending = self._pending
+        pending.append(values)
+        if len(pending) == PENDING:
+            self._flush()
         return True
 
+    def _flush(self) -> None:
+        """Write the pending records into the columns (rows n − len(pending) … n − 1)."""
+        pending = self._pending
+        if not pending:
+            return
+        rows = slice(self._n - len(pending), self._n)
+        for i, column, codes in self._writes:
+            column[rows] = [v[i] for v in pending] if codes is None else [codes[v[i]] for v in pending]
+        pending.clear()
+
     def _grow(self) -> None:
+        self._flush()
         self._capacity *= 2
         self._t = np.resize(self._t, self._capacity)
         for name, col in self._columns.items():
@@ -109,6 +130,7 @@ class RecordSeries(Generic[R]):
 
     def __getitem__(self, name: str) -> np.ndarray:
         """The column of field ``name`` (an enum's as its member codes)."""
+        self._flush()
         return self._columns[name][:self._n]
 
     def __contains__(self, name: object) -> bool:
@@ -121,6 +143,7 @@ class RecordSeries(Generic[R]):
         return self._select(order[np.append(ts[1:] != ts[:-1], True)] if len(ts) else order)
 
     def _select(self, rows: np.ndarray) -> RecordSeries[R]:
+        self._flush()
         out: RecordSeries[R] = RecordSeries(self.kind, len(rows))
         out._n, out._t, out._plan, out._widths = len(rows), self.t[rows], self._plan, self._widths
         out._columns = {name: col[:self._n][rows] for name, col in self._columns.items()}

@@ -41,3 +41,20 @@ def test_a_full_series_grows_and_sorting_keeps_the_last_row_of_a_stamp() -> None
         s.append(t, _guidance(k, Mode.CTE))
     ordered = s.sorted()
     assert ordered.t.tolist() == [0.0, 0.1, 0.2] and ordered['waypoint'].tolist() == [4, 2, 3]
+
+
+def test_records_wait_in_a_buffer_and_every_read_sees_them_all() -> None:
+    """Appends are written into the columns a buffer at a time (``PENDING``): a read between two
+    appends, a full buffer and a growth all give the records appended, in order."""
+    from auv_bag.series import PENDING
+
+    n = 2 * PENDING + 7
+    s = RecordSeries(GuidanceOutput, PENDING + 3)   # grows once
+    for k in range(n):
+        assert s.append(0.05 * k, _guidance(k, Mode.LOS if k % 3 else Mode.CTE))
+        if k in (0, 5, PENDING - 1, PENDING + 4):
+            assert s['waypoint'].tolist() == list(range(k + 1))
+    assert len(s) == n and s['cross_track_error'].tolist() == [0.1 * k for k in range(n)]
+    assert s['reference'].tolist() == [[k, -k] for k in range(n)]
+    assert s['mode'].tolist() == [MODE_NAMES.index('los' if k % 3 else 'cte') for k in range(n)]
+    assert s.sorted()['waypoint'].tolist() == list(range(n))
