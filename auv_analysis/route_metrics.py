@@ -105,11 +105,12 @@ def cross_track_series(points: np.ndarray, waypoint: np.ndarray, route: Route) -
     """Signed cross-track error e (eqs. (16)-(17)) of each (N, E) point against its active leg."""
     segs = route.segments
     return np.array([cross_track_error((n, e), segs[min(max(int(w), 1), len(segs)) - 1])
-                     for (n, e), w in zip(points, waypoint, strict=True)])
+                     for (n, e), w in zip(points.tolist(), waypoint.tolist(), strict=True)])
 
 
 def _steady_errors(points: np.ndarray, seg: Segment, transient: float) -> np.ndarray:
-    return np.abs(np.array([cross_track_error((n, e), seg) for n, e in points
+    # Python floats, not numpy scalars: the same numbers, the math module's speed
+    return np.abs(np.array([cross_track_error((n, e), seg) for n, e in points.tolist()
                             if seg.length - distance_to_go((n, e), seg) >= transient]))
 
 

@@ -112,9 +112,12 @@ def attitude_through_quaternion(phi: float, theta: float, psi: float) -> Vec3:
     node graph sends an attitude, so that both see bit-identical numbers.
 
     The same operations as ``quaternion_enu_to_attitude_ned(attitude_ned_to_quaternion_enu(…))``
-    in the same order, written out in one function (it runs several times a control step)."""
+    in the same order, written out in one function (it runs several times a control step), and
+    in the subset of Python numba compiles: ``wrap_angle``'s fmod(a + π, 2π), raised by 2π when
+    ≤ 0, as (a + π) % 2π raised by 2π when 0 — Python's float % is that fmod, raised by the
+    divisor when negative, so both give the same number."""
     two_pi, half_pi = 2.0 * math.pi, math.pi / 2.0
-    yaw = math.fmod(half_pi - psi + math.pi, two_pi)   # wrap_angle(π/2 − ψ)
+    yaw = (half_pi - psi + math.pi) % two_pi   # wrap_angle(π/2 − ψ)
     if yaw <= 0.0:
         yaw += two_pi
     yaw -= math.pi
@@ -128,7 +131,7 @@ def attitude_through_quaternion(phi: float, theta: float, psi: float) -> Vec3:
     w = cr * cp * cy + sr * sp * sy
     roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
     pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
-    yaw = math.fmod(half_pi - math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)) + math.pi, two_pi)
+    yaw = (half_pi - math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)) + math.pi) % two_pi
     if yaw <= 0.0:
         yaw += two_pi
     return (roll, -pitch, yaw - math.pi)

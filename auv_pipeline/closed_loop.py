@@ -3,7 +3,7 @@
 Navigation → mission (waypoint switcher) → guidance → every controller → command stage, each
 stage fed exactly what its node would receive: where the graph sends an attitude in a message,
 the value goes through the same quaternion round trip (``frames.wire_state``,
-``frames.attitude_through_quaternion``), so the headless and node-graph trajectories agree to
+``frames.attitude_through_quaternion``, compiled), so the headless and node-graph trajectories agree to
 rounding. Everything else the messages carry (negations, swaps, floats as repr) crosses
 unchanged.
 """
@@ -14,7 +14,8 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any, NamedTuple, Protocol
 
 from auv_control.control_output import ControlOutput
-from auv_msgs_py.frames import attitude_through_quaternion, wire_state
+from auv_dynamics.jit import njit
+from auv_msgs_py.frames import attitude_through_quaternion
 from auv_msgs_py.parse import wire_obstacles
 from auv_msgs_py.topics import ABORTED
 from auv_msgs_py.types import DepthReading, DvlReading, FixReading, GuidanceOutput, ImuReading, Leg, is_finite
@@ -35,6 +36,16 @@ Controller = Callable[..., ControlOutput]
 
 
 _READINGS = (ImuReading, DvlReading, DepthReading, FixReading)
+#: the attitude's wire round trip compiled: the same operations, so the same numbers (a test
+#: compares them), for a quarter of the interpreter's time; it runs twice a control step
+through_quaternion = njit(attitude_through_quaternion)
+
+
+def wire_state(x: Sequence[float]) -> list[float]:
+    """``frames.wire_state``: a 12-state as the receiver of its Odometry message sees it."""
+    out = list(x)
+    out[9:12] = through_quaternion(out[9], out[10], out[11])
+    return out
 
 
 def wire_reading(name: str, reading: Any) -> Any:
@@ -42,7 +53,7 @@ def wire_reading(name: str, reading: Any) -> Any:
     if isinstance(reading, _READINGS) and not is_finite(reading):
         return None
     if isinstance(reading, ImuReading):
-        return ImuReading(attitude_through_quaternion(*reading.attitude), reading.rates, reading.specific_force)
+        return ImuReading(through_quaternion(*reading.attitude), reading.rates, reading.specific_force)
     if name == 'truth':
         return wire_state(reading)
     return reading

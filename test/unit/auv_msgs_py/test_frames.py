@@ -53,6 +53,15 @@ def test_the_wire_round_trip_is_that_of_the_two_conversions_bit_for_bit(phi: flo
     assert frames.wire_state(state) == [*state[:9], *composed]
 
 
+@pytest.mark.parametrize('psi', [0.0, -0.0, math.pi / 2.0, -math.pi / 2.0, math.pi, -math.pi, 1.5 * math.pi,
+                                 -1.5 * math.pi, 2.5 * math.pi, math.nextafter(math.pi / 2.0, 0.0)])
+def test_the_wire_round_trip_at_the_wraps_edges(psi: float) -> None:
+    """Where π/2 − ψ + π is a multiple of 2π (fmod's zero, % 's zero) or next to one."""
+    for phi, theta in ((0.0, 0.0), (0.3, -0.2)):
+        composed = frames.quaternion_enu_to_attitude_ned(frames.attitude_ned_to_quaternion_enu(phi, theta, psi))
+        assert frames.attitude_through_quaternion(phi, theta, psi) == composed
+
+
 @given(angles, pitches, angles)
 def test_quaternion_matches_rotation_matrix_product(phi: float, theta: float, psi: float) -> None:
     """R_ENU^FLU = R_ENU^NED R_NED^FRD R_FRD^FLU, checked on the matrices."""
