@@ -127,7 +127,8 @@ def start_client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
     try:
         # the scheduler's HTTP server always listens: on a free port of localhost, not 8787 for all;
         # the workers' statistical profiler (a stack walk of the running task every 10 ms, for the
-        # dashboard this cluster does not serve) is off: it cost the runs ~15 % of their speed
+        # dashboard this cluster does not serve) is off: with it a 60-run S-route campaign's runs went
+        # at 439x real time on a worker, without it at 521x (one sitting)
         with dask.config.set(WORKER_CONFIG):
             cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
                                    dashboard_address=None, silence_logs=logging.ERROR,

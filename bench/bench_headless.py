@@ -2,8 +2,8 @@
 
 Prints figures measured in this one run (machines here are noisy: compare ratios, not
 absolute numbers across runs). Targets: ≥ 400x real time for the NPS AUV II with sensors, and
-the gao2012_s_route closed loop ≥ 450x real time per core in every sea — met with dead reckoning;
-its EKF (12 states, numpy) costs about as much as the rest of the loop, 350-430x.
+the gao2012_s_route closed loop ≥ 450x real time per core in every sea, with its EKF and with
+dead reckoning (``bench_campaign.py`` gives the same routes per run and in campaigns).
 
 The figures exclude numba's start-up (a first short run). The S-route runs with the compiled
 kernels (``auv_dynamics.jit``): its whole route (best of three) with its EKF and with dead
