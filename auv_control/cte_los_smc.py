@@ -128,6 +128,9 @@ class HeadingSmc:
         self.joint = joint
         self._rms = _RmsRate(params.period, params.rate_tau)
         self._surface: tuple[Mode, int] | None = None
+        #: the design model's a(U), b(U) at the design speed, and λ² (constants of every step)
+        self._a, self._b = params.model.a(params.design_speed), params.model.b(params.design_speed)
+        self._lam_sq = params.lam**2
         #: the boundary layer of the last step (φ₁ or φ₂, widened or not)
         self.phi = params.phi1
 
@@ -154,7 +157,7 @@ class HeadingSmc:
         p = self.params
         u, v, r, psi = x[_U], x[_V], x[_R], x[_YAW]
         speed = max(math.hypot(u, v), _MIN_SPEED)
-        a, b = p.model.a(p.design_speed), p.model.b(p.design_speed)
+        a, b, lam_sq = self._a, self._b, self._lam_sq
         if guidance.mode is Mode.LOS:
             err = math.remainder(psi - guidance.desired_heading, math.tau)
             sigma = r + p.lam2 * err
@@ -162,9 +165,9 @@ class HeadingSmc:
             return -((a + p.lam2) * r + p.eta2 * math.tanh(sigma / phi)) / b
         pt = guidance.heading_error
         c, s = math.cos(pt), math.sin(pt)
-        sigma = speed * c * r + 2.0 * p.lam * speed * s + p.lam**2 * guidance.cross_track_error
+        sigma = speed * c * r + 2.0 * p.lam * speed * s + lam_sq * guidance.cross_track_error
         if abs(c) < p.singular_cos:
             return 0.0
         self.phi = phi = self._layer(p.phi1, sigma, p.eta1 / abs(speed * b * c), guidance)
-        drift = speed * c * (a + 2.0 * p.lam) * r - speed * s * r * r + p.lam**2 * speed * s
+        drift = speed * c * (a + 2.0 * p.lam) * r - speed * s * r * r + lam_sq * speed * s
         return -(p.eta1 * _sat(sigma / phi) + drift) / (speed * b * c)

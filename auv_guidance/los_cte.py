@@ -94,14 +94,15 @@ class LosCteGuidance:
             desired = seg.heading - math.atan(offset / p.cte_lookahead)
             rate = -p.cte_lookahead * (e_rate + p.integral_gain * integral_rate) / (p.cte_lookahead**2 + offset**2)
             self.integral += integral_rate * p.period
-        return leg_output(x, leg, p.depth_profile, self.mode, desired, ref, psi_tilde, rate)
+        return leg_output(x, leg, p.depth_profile, self.mode, desired, ref, psi_tilde, rate, e)
 
 
 def leg_output(x: Sequence[float], leg: Leg, profile: DepthProfile, mode: Mode, desired: float, ref: Point,
-               psi_tilde: float, desired_rate: float = math.nan) -> GuidanceOutput:
+               psi_tilde: float, desired_rate: float = math.nan, cte: float | None = None) -> GuidanceOutput:
     """The guidance output on ``leg`` for the estimate x̂ with the desired heading (and its rate,
     if the law gives one) and reference point a law chose: the leg's geometry (cross-track error,
-    distance to go, along-track s) and the depth reference D_d(s), Ḋ_d = D_d'(s) ṡ."""
+    distance to go, along-track s) and the depth reference D_d(s), Ḋ_d = D_d'(s) ṡ. ``cte``: the
+    cross-track error of x̂ on the leg where the law has it already."""
     pos: Point = (x[_NORTH], x[_EAST])
     seg = leg.segment
     to_go = distance_to_go(pos, seg)
@@ -110,7 +111,7 @@ def leg_output(x: Sequence[float], leg: Leg, profile: DepthProfile, mode: Mode, 
     return GuidanceOutput(
         waypoint=leg.index,
         mode=mode,
-        cross_track_error=cross_track_error(pos, seg),
+        cross_track_error=cross_track_error(pos, seg) if cte is None else cte,
         path_heading=seg.heading,
         heading_error=psi_tilde,
         desired_heading=desired,

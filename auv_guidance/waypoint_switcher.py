@@ -66,7 +66,10 @@ class WaypointSwitcher:
         self.reached_at: list[int] = []
         self._k = 0
         lengths = [seg.length for seg in params.route.segments]
-        self._offsets = [sum(lengths[:i]) for i in range(len(lengths))]  # s at each segment's start
+        offsets = [sum(lengths[:i]) for i in range(len(lengths))]  # s at each segment's start
+        #: the leg of each target waypoint (frozen: handed out again every step it is active)
+        self._legs = tuple(Leg(i, seg, s) for i, (seg, s) in enumerate(zip(params.route.segments, offsets,
+                                                                             strict=True), start=1))
 
     def update(self, position: Point) -> Leg | None:
         """The active leg for the vehicle at ``position`` (N, E), or None once the route is complete."""
@@ -80,4 +83,4 @@ class WaypointSwitcher:
         self._k += 1
         if self.complete:
             return None
-        return Leg(self.waypoint, segments[self.waypoint - 1], self._offsets[self.waypoint - 1])
+        return self._legs[self.waypoint - 1]
