@@ -7,7 +7,7 @@ depth-and-heading autopilot timed in the same sitting, as a ratio per simulated 
 "Alone" flies the campaign's own task (``auv_campaign.worker.execute``: the scenario loaded once,
 the run, its metrics row) for seeds 1-2 in every sea, one after the other in this process, before
 and after the campaign; the campaign's scaling is its aggregate rate over the workers' count
-times that. Targets: 1000
+times that, over the whole campaign and at its steady rate. Targets: 1000
 shipped runs in ≤ 10 min on 2 cores, scaling ≥ 0.85, the shipped S-route ≥ 20x PVS per simulated
 second. 1000 runs: the campaign's time to its first row, 999 more at its steady rate (first to
 last row) and its tail after the last. Figures are of this one run (the machines are noisy:
@@ -95,6 +95,7 @@ def campaign(navigation: dict[str, object] | None, runs: int, workers: int) -> d
     steady = (len(arrivals) - 1) / (arrivals[-1] - arrivals[0])
     return {'wall': wall, 'sim': summary.sim_time, 'rows': len(rows), 'complete': complete,
             'per_run': sum(r['real_time_factor'] for r in rows) / len(rows),
+            'steady': steady * summary.sim_time / len(rows),   # sim s per wall s at the steady rate
             'thousand': arrivals[0] + 999 / steady + (wall - arrivals[-1])}
 
 
@@ -115,7 +116,7 @@ def main() -> None:
              f'{args.runs}-run campaigns: seeds 1-{args.runs // len(SEAS)} × {"/".join(SEAS)}; alone: the same '
              f'task for seeds {ALONE_SEEDS[0]}-{ALONE_SEEDS[-1]} in every sea, in one process, before and after).', '',
              '| S-route | alone: per run, ms per sim s | campaign: wall, runs/min | aggregate | per run on a worker '
-             '| scaling (aggregate / workers × alone) | 1000 runs (its start-up, its steady rate) |',
+             '| scaling: aggregate / (workers × alone), whole / steady | 1000 runs (its start-up, its steady rate) |',
              '|---|---|---|---|---|---|---|']
     shipped_ms = None
     for name, navigation in CONFIGS.items():
@@ -125,11 +126,12 @@ def main() -> None:
         sim, wall = before[0] + after[0], before[1] + after[1]
         aggregate = c['sim'] / c['wall']
         scaling = aggregate / (args.workers * sim / wall)
+        steady = c['steady'] / (args.workers * sim / wall)
         ms = 1e3 * wall / sim
         shipped_ms = shipped_ms if shipped_ms is not None else ms
         lines.append(f'| {name} | {sim / wall:.0f}x, {ms:.2f} | {c["wall"]:.1f} s, {60.0 * c["rows"] / c["wall"]:.1f} '
                      f'({c["complete"]}/{c["rows"]} complete) | {aggregate:.0f}x | {c["per_run"]:.0f}x | '
-                     f'{scaling:.2f} | {c["thousand"] / 60.0:.1f} min |')
+                     f'{scaling:.2f} / {steady:.2f} | {c["thousand"] / 60.0:.1f} min |')
     src = os.environ.get('PVS_SRC')
     lines.append('')
     if src:

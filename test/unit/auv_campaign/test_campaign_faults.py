@@ -31,6 +31,9 @@ from auv_campaign.spec import load_spec
 
 pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
 TRIALS = 20
+#: sim s of a run in the fault tests that kill a flying campaign: ~50 ms of a worker's time (a
+#: worker loads the scenario once, so a 3 s run takes ~3 ms and 300 of them are over at once)
+FLYING_S = 120.0
 #: sim s of each raced run: long enough (the turning circle's time limit) that the two campaigns, started together,
 #: overlap on the machine however their start-ups differ
 RACE_S = 400.0
@@ -94,7 +97,7 @@ def _final_ids(out: Path) -> list[str]:
 
 
 def test_kill_9_at_random_points_keeps_every_finished_row(tmp_path: Path) -> None:
-    spec = _spec(tmp_path, 300)
+    spec = _spec(tmp_path, 300, duration=FLYING_S)
     out = tmp_path / 'out'
     rng = random.Random(7)
     kept = 0
@@ -124,7 +127,7 @@ def test_kill_9_at_random_points_keeps_every_finished_row(tmp_path: Path) -> Non
 
 
 def test_workers_killed_at_random_points(tmp_path: Path) -> None:
-    spec = _spec(tmp_path, 600, duration=20.0)
+    spec = _spec(tmp_path, 600, duration=FLYING_S)
     out = tmp_path / 'out'
     proc = _campaign(spec, out, '--workers', '2')
     wait_until(lambda: _rows_while_it_runs(out) > 0, 120.0, 'a first row')   # the cluster is up
