@@ -5,8 +5,7 @@ runs are pure Python and hold the GIL); ``scheduler='tcp://host:8786'`` submits 
 cluster unchanged (its workers need this package installed). Each run is one task
 (``auv_campaign.worker.execute``; in a ``mode: graph`` campaign each task starts the run's
 launcher, ``auv_campaign.graph_run``, and its bag goes under ``<out>/bags/``). The runs are
-listed and handed out one at a time, two per worker thread (one flying, one queued on the worker
-so that it never waits for the client's next submission between two runs): a
+listed and handed out one at a time, as many at once as the cluster has worker threads: a
 finished run's row is on disk (``auv_campaign.results``) before the next run is submitted, so
 whatever ends the campaign it loses at most the runs in flight, and a re-started one skips every
 row it holds. Progress is a tqdm bar: runs done / total, failures, ETA and the aggregate
@@ -45,9 +44,6 @@ from auv_ros.process import StopSignals
 POLL_S = 0.5
 #: the embedded cluster's worker settings: no statistical profiler (``start_client``)
 WORKER_CONFIG = {'distributed.worker.profile.enabled': False}
-#: runs in flight per worker thread: one flying, one queued on its worker (the scheduler's default
-#: ``worker-saturation`` 1.1 assigns two to a one-thread worker)
-PER_THREAD = 2
 #: seconds a cluster may go without any worker before the campaign ends
 NO_WORKER_S = 60.0
 #: seconds a worker of the embedded cluster may be missing before it is replaced
@@ -172,7 +168,7 @@ class _Respawn:
 
 
 class _Flight:
-    """The runs in flight on the cluster, topped up to ``PER_THREAD`` per worker thread as rows are written."""
+    """The runs in flight on the cluster, topped up to its worker threads as rows are written."""
 
     def __init__(self, client: Any, campaign: str, todo: Iterator[RunSpec], cluster: Any,
                  graph: GraphOptions | None) -> None:
@@ -192,7 +188,7 @@ class _Flight:
         return self._workers
 
     def top_up(self) -> None:
-        slots = PER_THREAD * max(1, sum(self.client.nthreads().values()))
+        slots = max(1, sum(self.client.nthreads().values()))
         while len(self.futures) < slots:
             run = next(self.todo, None)
             if run is None:

@@ -24,7 +24,7 @@ import yaml
 from launch_helpers import cmdline, wait_until
 
 from auv_campaign import engine, results
-from auv_campaign.engine import PER_THREAD, run_campaign
+from auv_campaign.engine import run_campaign
 from auv_campaign.results import PARTS, RESULTS, ResultStore
 from auv_campaign.runs import expand
 from auv_campaign.spec import load_spec
@@ -324,7 +324,7 @@ def test_each_row_is_durable_before_the_next_run_is_handed_out(tmp_path: Path,
     for kind, _ in events:
         submitted += kind == 'submit'
         durable += kind == 'durable'
-        assert submitted - durable <= 2 * PER_THREAD  # in flight: one flying and one queued per worker
+        assert submitted - durable <= 2               # in flight: at most one run per worker
     assert [i for k, i in events if k == 'durable'] and durable == 12
 
 
